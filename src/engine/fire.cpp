@@ -39,7 +39,7 @@ struct PowerSums {
 double mean_contact_force(const World& world) {
     double sum = 0.0, count = 0.0;
     world.for_each_contact([&](const ContactView& c) {
-        sum += std::hypot(c.fn, c.fs);
+        sum += std::sqrt(c.fn * c.fn + c.fs * c.fs);  // not hypot: no overflow risk here, and hypot cost 18 % of a cycle
         count += 1.0;
     });
     return count > 0.0 ? sum / count : 0.0;
@@ -68,7 +68,7 @@ void step_back_and_stop(World& world, double dt) {
 
 }  // namespace
 
-FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePlaten> platen) {
+FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePlaten> platen, const FireStart* start) {
     ParticleStore& p = world.particles();
     const std::size_t n = p.size();
     const double saved_damping = world.settings().local_damping;
@@ -78,6 +78,20 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
     world.set_local_damping(0.0);
     world.set_fixed_timestep(0.0);
     const double dt_max = world.timestep();  // automatic estimate (searches contacts if needed)
+    // Density scaling: m_i = k_i dt_c^2 puts every grain's critical step at dt_c (World::estimate_timestep).
+    std::vector<double> saved_inv_mass, saved_inv_inertia;
+    if (s.density_scaling) {
+        saved_inv_mass = p.inv_mass;
+        saved_inv_inertia = p.inv_inertia;
+        std::vector<double> k_tran, k_rot;
+        world.grain_stiffness(k_tran, k_rot);
+        const double dt_c2 = world.critical_timestep() * world.critical_timestep();
+        for (std::size_t i = 0; i < n; ++i) {
+            if (p.inv_mass[i] == 0.0) continue;
+            if (k_tran[i] > 0.0) p.inv_mass[i] = std::max(p.inv_mass[i], 1.0 / (k_tran[i] * dt_c2));
+            if (k_rot[i] > 0.0) p.inv_inertia[i] = std::max(p.inv_inertia[i], 1.0 / (k_rot[i] * dt_c2));
+        }
+    }
     const double dt_min = s.dt_min_fraction * dt_max;
     double dt = dt_max, alpha = s.alpha_start, last_dt = dt_max;
     int positive = 0;
@@ -106,14 +120,75 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         return platen->applied_force_y != 0.0 ? std::abs(f / platen->applied_force_y) : std::abs(f);
     };
 
+    // An imposed move (the predictor, then the coarse axial corrections) is made inside one cycle:
+    // before it the bodies jump by d and get the extra velocity d/dt, so that the cycle's contact
+    // increments (v dt) include d and its forces see the moved geometry; after it the extra velocity
+    // and the integrator's second copy of d are taken back out. The grains keep their dynamics.
+    FireStart move;
+    bool has_move = false;
+    if (start) {
+        CREEPDEM_ASSERT(start->dx.size() == n && start->dy.size() == n && start->dtheta.size() == n);
+        move = *start;
+        has_move = true;
+    }
+    auto shift_platen = [&](double dy) {
+        Wall& w = world.walls()[platen->wall];
+        w.p0.y += dy;
+        w.p1.y += dy;
+        w.displacement.y += dy;
+    };
+    auto impose_before = [&] {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (p.inv_mass[i] == 0.0) continue;
+            p.x[i] += move.dx[i];
+            p.y[i] += move.dy[i];
+            p.theta[i] += move.dtheta[i];
+            p.vx[i] += move.dx[i] / dt;
+            p.vy[i] += move.dy[i] / dt;
+            p.omega[i] += move.dtheta[i] / dt;
+        }
+        if (platen) {
+            shift_platen(move.platen_dy);
+            world.walls()[platen->wall].velocity.y += move.platen_dy / dt;
+        }
+        world.invalidate_contacts();
+    };
+    auto impose_after = [&](double dt_cycle) {
+        for (std::size_t i = 0; i < n; ++i) {
+            if (p.inv_mass[i] == 0.0) continue;
+            const double ux = move.dx[i] / dt_cycle, uy = move.dy[i] / dt_cycle, uw = move.dtheta[i] / dt_cycle;
+            p.vx[i] -= ux;
+            vx0[i] -= ux;
+            p.vy[i] -= uy;
+            vy0[i] -= uy;
+            p.omega[i] -= uw;
+            w0[i] -= uw;
+            p.x[i] -= move.dx[i];
+            p.y[i] -= move.dy[i];
+            p.theta[i] -= move.dtheta[i];
+        }
+        if (platen) shift_platen(-move.platen_dy);
+    };
+    // Coarse axial correction: the platen servo removes its force error only as fast as the slowest
+    // (axial) mode of the specimen relaxes, several transit times per e-fold. Every coarse_interval
+    // cycles the error err is instead removed at once from that mode: a uniform axial strain
+    // increment, platen move err/K_axial and every grain moved in proportion to its height above the base.
+    const bool coarse = platen && platen->axial_stiffness > 0.0 && platen->coarse_interval > 0;
+
     FireResult r;
     while (r.cycles < s.max_cycles) {
+        bool coarse_stop = false;
+        world.set_fixed_timestep(dt);
+        if (has_move) impose_before();
         std::copy(p.vx.begin(), p.vx.end(), vx0.begin());
         std::copy(p.vy.begin(), p.vy.end(), vy0.begin());
         std::copy(p.omega.begin(), p.omega.end(), w0.begin());
-        world.set_fixed_timestep(dt);
         world.step();  // F(x): v += dt F/m, x += dt v (walls move with their velocity)
         ++r.cycles;
+        if (has_move) {
+            impose_after(dt);
+            has_move = false;
+        }
         if (platen) {
             // Servo (protocols/servo.hpp with alpha = 0.5): the platen removes half its force error
             // per cycle, v = alpha err/(k_w dt). Measured: as a FIRE degree of freedom with a mass,
@@ -137,7 +212,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
                 ps.f2 += fx * fx + fy * fy;
                 ps.w2 += p.omega[i] * p.omega[i];
                 ps.m2 += mz * mz;
-                ps.unbalanced += std::hypot(fx, fy) + std::abs(mz) / p.radius[i];
+                ps.unbalanced += std::sqrt(fx * fx + fy * fy) + std::abs(mz) / p.radius[i];
                 ps.free += 1.0;
             }
             partial[b] = ps;
@@ -181,6 +256,18 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             wall_v = kPlatenRelaxation * wall_f / (wall_stiffness * dt);  // moves dt wall_v in the next cycle
             world.walls()[platen->wall].velocity = {0.0, wall_v};
         }
+        if (coarse && r.cycles % platen->coarse_interval == 0) {
+            const double base = world.walls()[platen->base_wall].p0.y;
+            const double height = world.walls()[platen->wall].p0.y - base;
+            const double lift = platen->coarse_gain * wall_f / platen->axial_stiffness;  // err > 0: pushed too hard, lift
+            move.dx.assign(n, 0.0);
+            move.dtheta.assign(n, 0.0);
+            move.dy.resize(n);
+            for (std::size_t i = 0; i < n; ++i) move.dy[i] = lift * (p.y[i] - base) / height;
+            move.platen_dy = lift;
+            has_move = true;
+            coarse_stop = true;  // and a restart: measured, the grains' old momentum fought the move (3x fewer cycles)
+        }
         const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
         double moved = 0.0;
 #pragma omp parallel for num_threads(threads) schedule(static) if (count > 4096) reduction(max : moved)
@@ -198,6 +285,17 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             p.vy[i] = vy;
             p.omega[i] = w;
             moved = std::max(moved, std::abs(dx) + std::abs(dy));
+        }
+        if (coarse_stop) {  // a FIRE restart with the move: the grains stop where they are
+            for (std::size_t i = 0; i < n; ++i) {
+                if (p.inv_mass[i] == 0.0) continue;
+                p.x[i] -= dt * p.vx[i];
+                p.y[i] -= dt * p.vy[i];
+                p.theta[i] -= dt * p.omega[i];
+                p.vx[i] = p.vy[i] = p.omega[i] = 0.0;
+            }
+            alpha = s.alpha_start;
+            positive = 0;
         }
         // The World's search bookkeeping does not see these corrections: search again once they could
         // add up to a tenth of the smallest radius (the skin is 0.2 R_min by default).
@@ -219,6 +317,10 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         }
     }
     step_back_and_stop(world, last_dt);  // the state the last check saw
+    if (s.density_scaling) {
+        p.inv_mass = std::move(saved_inv_mass);
+        p.inv_inertia = std::move(saved_inv_inertia);
+    }
     world.set_local_damping(saved_damping);
     world.set_fixed_timestep(saved_timestep);
     world.set_time(saved_time);

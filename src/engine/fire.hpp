@@ -29,6 +29,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "engine/world.hpp"
 
@@ -44,12 +45,32 @@ struct FireSettings {
     double alpha_start = 0.1;            ///< initial mixing a
     double f_alpha = 0.99;               ///< a shrink factor
     double dt_min_fraction = 0.02;       ///< dt never falls below this x dt_max
+    /// Fictitious masses (../shared/creep-timestepping.md section 4: masses are fictitious in an
+    /// equilibrium solve, so density scaling is legitimate there): every grain gets the mass and inertia
+    /// that put its own critical timestep at the World's smallest one, m_i = k_i dt_c^2 (never more
+    /// than its real mass), so large grains stop lagging behind the small ones that set dt.
+    bool density_scaling = false;
+};
+
+/// A first guess for the solve (a predictor): every free grain starts displaced by (dx, dy, dtheta)
+/// and the platen by platen_dy, at rest. The contacts see the move as an increment, as if the grains
+/// had made it in one cycle.
+struct FireStart {
+    std::vector<double> dx, dy, dtheta;  ///< per grain [m], [m], [rad]
+    double platen_dy = 0.0;              ///< [m]
 };
 
 /// A wall held by a force inside the solve: equilibrium is wall.force.y + applied_force_y = 0.
 struct FirePlaten {
     std::uint32_t wall = 0;
     double applied_force_y = 0.0;  ///< [N], e.g. -sigma A for a top platen pressing down
+    /// Coarse axial correction (fire.cpp), off when axial_stiffness = 0: the specimen's axial
+    /// stiffness E A / H [N/m] between this platen and the base wall, applied every coarse_interval
+    /// cycles with this gain.
+    double axial_stiffness = 0.0;
+    std::uint32_t base_wall = 0;
+    std::uint64_t coarse_interval = 0;
+    double coarse_gain = 1.0;
 };
 
 struct FireResult {
@@ -59,8 +80,10 @@ struct FireResult {
     double platen_error = 0.0;   ///< |wall.force.y + applied| / |applied| at the end [-]
 };
 
-/// Relaxes the World to equilibrium from rest (velocities are zeroed first and at the end). The
-/// World's damping, timestep setting and time are restored afterwards.
-FireResult fire_relax(World& world, const FireSettings& settings, std::optional<FirePlaten> platen = std::nullopt);
+/// Relaxes the World to equilibrium from rest (velocities are zeroed first and at the end), from the
+/// current positions or, with `start`, from the positions displaced by it. The World's damping,
+/// timestep setting, masses and time are restored afterwards.
+FireResult fire_relax(World& world, const FireSettings& settings, std::optional<FirePlaten> platen = std::nullopt,
+                      const FireStart* start = nullptr);
 
 }  // namespace creepdem

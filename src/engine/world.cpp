@@ -371,10 +371,11 @@ void World::log_cracks(ContactTable<M>& table) {
 // dt_i = min(sqrt(m / k_tran), sqrt(I / k_rot)), k_tran = sum of (kn + ks) of its contacts,
 // k_rot = sum of (ks R^2 + k_rot,model); dt = safety * min_i dt_i. Contacts within the skin count
 // already, so the estimate covers contacts that form before the next search.
-void World::estimate_timestep() {
+void World::grain_stiffness(std::vector<double>& k_tran, std::vector<double>& k_rot) const {
     const std::size_t n = p_.size();
-    std::vector<double> k_tran(n, 0.0), k_rot(n, 0.0);
-    for_each_table(ball_tables_, [&](auto, auto& t) {
+    k_tran.assign(n, 0.0);
+    k_rot.assign(n, 0.0);
+    for_each_table(ball_tables_, [&](auto, const auto& t) {
         using M = typename std::remove_reference_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto& s = t.state[k];
@@ -386,7 +387,7 @@ void World::estimate_timestep() {
             k_rot[j] += kt * p_.radius[j] * p_.radius[j] + M::rotational_stiffness(s);
         }
     });
-    for_each_table(wall_tables_, [&](auto, auto& t) {
+    for_each_table(wall_tables_, [&](auto, const auto& t) {
         using M = typename std::remove_reference_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const std::uint32_t i = t.pair[k].i;
@@ -395,6 +396,12 @@ void World::estimate_timestep() {
             k_rot[i] += kt * p_.radius[i] * p_.radius[i] + M::rotational_stiffness(t.state[k]);
         }
     });
+}
+
+void World::estimate_timestep() {
+    const std::size_t n = p_.size();
+    std::vector<double> k_tran, k_rot;
+    grain_stiffness(k_tran, k_rot);
     double dt = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
         if (p_.inv_mass[i] == 0.0) continue;

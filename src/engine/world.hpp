@@ -131,6 +131,9 @@ public:
     /// Timestep in use now, without searching [s].
     double current_timestep() const { return dt_; }
     double critical_timestep() const { return critical_dt_; }
+    /// Per grain, the sums over its contacts of the translational stiffness kn + ks [N/m] and of the
+    /// rotational one ks R^2 + k_rot [N m/rad] that the timestep estimate uses (PFC "Timestep Determination").
+    void grain_stiffness(std::vector<double>& k_tran, std::vector<double>& k_rot) const;
     int threads() const { return threads_; }
     /// Changes the number of OpenMP threads (0 = OpenMP default); results do not depend on it.
     void set_threads(int threads);

@@ -96,9 +96,15 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
         }
         sample();
 
-        FireSettings fs;
+        // The coarse axial correction of the solves (fire.hpp): every two elastic transit times, with
+        // the secant axial stiffness measured by the last load (none before the first).
+        double axial_stiffness = 0.0;
+        const std::uint64_t coarse_interval = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(2.0 * t_wave / dt_explicit));
+        FireSettings fs;  // load changes and cascades: real masses (the path of a cascade matters)
         fs.tolerance = p.equilibrium_tolerance;
         fs.max_cycles = p.max_relaxation_cycles;
+        FireSettings fs_creep = fs;  // creep steps: only the equilibrium matters
+        fs_creep.density_scaling = true;
         const double h_min = p.min_step_factor * tau_min;
 
         // Cascade with the clock frozen: solves with the dashpots locked until a solve breaks no bond.
@@ -137,25 +143,42 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
 
             // The load change, clock frozen (dashpots locked), then any cascade it starts.
             const std::size_t c0 = world.cracks().size();
-            const FireResult load = creep_step(world, 0.0, fs, platen);
+            FirePlaten load_platen = platen;  // the coarse correction with the last stage's stiffness
+            load_platen.axial_stiffness = axial_stiffness;
+            load_platen.base_wall = rock.bottom;
+            load_platen.coarse_interval = coarse_interval;
+            const FireResult load = creep_step(world, 0.0, fs, load_platen);
             st.load_cycles += load.cycles;
             total_cycles += load.cycles;
             if (!load.converged) fail("no equilibrium under the stage load (dashpots locked)");
             else if (world.cracks().size() > c0 && !cascade(st, platen)) fail("runaway cascade at the load change");
             cycles_step = load.cycles;
             h_used = 0.0;
-            sample();
+            const RockGauges held = sample();
             st.held_row = hist.num_rows() - 1;
+            // The creep steps' platen: with the coarse axial correction (fire.hpp), the specimen's axial
+            // stiffness measured by this load (stress over strain: secant, from the unloaded start),
+            // applied once per elastic transit time.
+            if (held.axial_strain > 0.0 && held.axial_stress > 0.0)
+                axial_stiffness = held.axial_stress * rock.area / (held.axial_strain * rock.h0);
+            FirePlaten creep_platen = platen;
+            creep_platen.axial_stiffness = axial_stiffness;
+            creep_platen.base_wall = rock.bottom;
+            creep_platen.coarse_interval = coarse_interval;
 
             double h = h_min, h_previous = 0.0;
             bool have_previous = false;
             std::vector<ViscousSample> previous_before;
+            AssemblyPositions previous_positions;
             while (failure_reason.empty() && t < t_end * (1.0 - 1e-12)) {
                 h = std::min(h, t_end - t);
                 const World backup = world;
                 const std::vector<ViscousSample> before = viscous_displacements(world);
                 const std::size_t cracks0 = world.cracks().size();
-                const FireResult r = creep_step(world, h, fs, platen);
+                const std::optional<FireStart> predicted =
+                    have_previous ? linear_predictor(world, top, previous_positions, h_previous, h) : std::nullopt;
+                const AssemblyPositions positions_before = assembly_positions(world, top);
+                const FireResult r = creep_step(world, h, fs_creep, creep_platen, predicted ? &*predicted : nullptr);
                 total_cycles += r.cycles;
                 st.cycles += r.cycles;
                 const bool broke = world.cracks().size() > cracks0;
@@ -205,6 +228,7 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                 } else {
                     const double growth = have_previous ? std::clamp(0.9 * p.rate_tolerance / std::max(rho, 1e-300), 0.3, 2.0) : 2.0;
                     previous_before = before;
+                    previous_positions = positions_before;
                     h_previous = h;
                     have_previous = true;
                     h = std::clamp(h * growth, h_min, h_max);

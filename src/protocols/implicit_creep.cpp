@@ -18,11 +18,36 @@ void end_creep_step(World& world) {
         for (auto& s : t->state) burgers_end_creep_step(s);
 }
 
-FireResult creep_step(World& world, double h, const FireSettings& fire, std::optional<FirePlaten> platen) {
+FireResult creep_step(World& world, double h, const FireSettings& fire, std::optional<FirePlaten> platen,
+                      const FireStart* start) {
     begin_creep_step(world, h);
-    const FireResult r = fire_relax(world, fire, platen);
+    const FireResult r = fire_relax(world, fire, platen, start);
     if (r.converged) end_creep_step(world);
     return r;
+}
+
+AssemblyPositions assembly_positions(const World& world, std::uint32_t platen_wall) {
+    const ParticleStore& p = world.particles();
+    return {p.x, p.y, p.theta, world.walls()[platen_wall].p0.y};
+}
+
+std::optional<FireStart> linear_predictor(const World& world, std::uint32_t platen_wall, const AssemblyPositions& before,
+                                          double h_previous, double h) {
+    const ParticleStore& p = world.particles();
+    const std::size_t n = p.size();
+    if (before.x.size() != n || !(h_previous > 0.0)) return std::nullopt;
+    const double f = h / h_previous;
+    FireStart s;
+    s.dx.resize(n);
+    s.dy.resize(n);
+    s.dtheta.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        s.dx[i] = f * (p.x[i] - before.x[i]);
+        s.dy[i] = f * (p.y[i] - before.y[i]);
+        s.dtheta[i] = f * (p.theta[i] - before.theta[i]);
+    }
+    s.platen_dy = f * (world.walls()[platen_wall].p0.y - before.platen_y);
+    return s;
 }
 
 double shortest_viscous_time(World& world) {

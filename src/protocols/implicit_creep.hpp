@@ -20,7 +20,20 @@ void end_creep_step(World& world);
 
 /// One creep step: begin, FIRE to equilibrium, end. On failure to converge the World is left as the
 /// solve left it (the caller restores its copy).
-FireResult creep_step(World& world, double h, const FireSettings& fire, std::optional<FirePlaten> platen);
+/// With `start`, the solve begins from the predicted positions (fire.hpp).
+FireResult creep_step(World& world, double h, const FireSettings& fire, std::optional<FirePlaten> platen,
+                      const FireStart* start = nullptr);
+
+/// Positions of the grains and of a platen, for the linear predictor of the next creep step.
+struct AssemblyPositions {
+    std::vector<double> x, y, theta;
+    double platen_y = 0.0;
+};
+AssemblyPositions assembly_positions(const World& world, std::uint32_t platen_wall);
+/// The linear predictor (../shared/creep-timestepping.md section 7): the displacement of the last
+/// step, (now - before), scaled by h/h_previous; empty (nullopt) if the grain count changed.
+std::optional<FireStart> linear_predictor(const World& world, std::uint32_t platen_wall, const AssemblyPositions& before,
+                                          double h_previous, double h);
 
 /// Shortest viscous time of the Burgers contacts, 1/|fastest eigenvalue| of the displacement-driven
 /// network over both directions (burgers_exponential.hpp) [s]; +inf without Burgers contacts.
