@@ -30,6 +30,7 @@ struct ContactKinematics {
     double dun;           ///< overlap increment over the step [m] (= -vn dt)
     double dus;           ///< shear displacement increment along t [m] (= vs dt)
     double dtheta;        ///< relative rotation increment (omega2 - omega1) dt [rad]
+    bool bonds_may_break = true;  ///< false while the World suspends parallel-bond failure (World::set_bond_failure)
 };
 
 struct ContactForce {

@@ -336,6 +336,13 @@ std::size_t World::install_bonds(const ModelSpec& bond, double gap_tolerance, co
     return installed;
 }
 
+void World::log_pending_cracks() {
+    for_each_table(ball_tables_, [&](auto, auto& t) {
+        using M = typename std::remove_reference_t<decltype(t)>::ModelType;
+        if constexpr (ReportsCracks<M>) log_cracks(t);
+    });
+}
+
 // Serial pass over one table after its force loop found a pending crack: table order, so the log is
 // the same for any thread count. Positions are those the forces were computed from.
 template <class M>
@@ -441,6 +448,7 @@ double World::timestep() {
 
 void World::compute_forces() {
     const double dt = dt_;
+    const bool may_break = bond_failure_;
     const double* px = p_.x.data();
     const double* py = p_.y.data();
     const double* pvx = p_.vx.data();
@@ -475,6 +483,7 @@ void World::compute_forces() {
             kin.dun = -kin.vn * dt;
             kin.dus = kin.vs * dt;
             kin.dtheta = (pw[j] - pw[i]) * dt;
+            kin.bonds_may_break = may_break;
             const ContactForce f = M::update(states[k], kin, dt);
             if constexpr (ReportsCracks<M>) broke |= M::crack_pending(states[k]) ? 1 : 0;
             // Force on j = fn n + fs t; moments from the arms: M_i = -a_i fs, M_j = -a_j fs.
@@ -509,6 +518,7 @@ void World::compute_forces() {
             kin.dun = -kin.vn * dt;
             kin.dus = kin.vs * dt;
             kin.dtheta = pw[i] * dt;
+            kin.bonds_may_break = may_break;
             const ContactForce f = M::update(t.state[k], kin, dt);
             out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, 0.0, -aj * f.fs + f.moment};
         }

@@ -117,6 +117,10 @@ public:
     }
     /// Forces a contact search before the next step (after moving particles by hand).
     void invalidate_contacts() { needs_search_ = true; }
+    /// Suspends (false) or restores (true) the failure check of parallel bonds: the physical-time creep
+    /// solver evaluates bonds elastically in a trial step and locates their failures in time itself.
+    void set_bond_failure(bool on) { bond_failure_ = on; }
+    bool bond_failure() const { return bond_failure_; }
 
     // ---- state ------------------------------------------------------------------------------
     ParticleStore& particles() { return p_; }
@@ -150,6 +154,9 @@ public:
     /// Every crack (broken bond) so far, in order of occurrence (step, then ModelList table order,
     /// then contact order): the same list for any thread count.
     const std::vector<Crack>& cracks() const { return cracks_; }
+    /// Logs the breaks that models have pending now (a bond broken outside the force loop, e.g. by
+    /// ParallelBondModel::force_break), at the current positions.
+    void log_pending_cracks();
     CrackCounts crack_counts() const { return crack_counts_; }
 
     template <class M>
@@ -191,6 +198,7 @@ private:
     double max_disp_ = 0.0;                  // max particle displacement since the last search
     double wall_move_ = 0.0;                 // max wall displacement since the last search
     bool needs_search_ = true;
+    bool bond_failure_ = true;  // parallel bonds may break (set_bond_failure)
     std::uint64_t searches_ = 0;
 
     // Force slots and their per-particle gather lists (CSR). Entry = slot << 1 | (1 if body 2).

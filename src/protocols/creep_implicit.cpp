@@ -32,6 +32,7 @@ struct StageLog {
     std::size_t first_row = 0, held_row = 0, last_row = 0;
     std::size_t cracks_before = 0, cracks_after = 0;
     std::uint64_t steps = 0, rejected = 0, cycles = 0, load_cycles = 0, cascade_cycles = 0, events = 0;
+    std::uint64_t location_solves = 0;  // rejected trials that located a bond failure (secant)
 };
 
 }  // namespace
@@ -178,10 +179,15 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                 const std::optional<FireStart> predicted =
                     have_previous ? linear_predictor(world, top, previous_positions, h_previous, h) : std::nullopt;
                 const AssemblyPositions positions_before = assembly_positions(world, top);
+                const std::vector<BondRatio> ratios_before = bond_ratios(world);
+                // The trial step evaluates the parallel bonds elastically: their failures are located
+                // in time below (secant on the failure ratio) before any is applied.
+                world.set_bond_failure(false);
                 const FireResult r = creep_step(world, h, fs_creep, creep_platen, predicted ? &*predicted : nullptr);
+                world.set_bond_failure(true);
                 total_cycles += r.cycles;
                 st.cycles += r.cycles;
-                const bool broke = world.cracks().size() > cracks0;
+                const bool broke = world.cracks().size() > cracks0;  // other bonds (smooth joints) break in the solve
                 auto reject = [&](double factor) {
                     world = backup;
                     ++st.rejected;
@@ -190,18 +196,37 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                 };
                 if (!r.converged) {
                     reject(0.5);
-                    if (h < h_min) fail(fmt::format("cannot re-equilibrate (FIRE did not converge at h = {:.3g} s)", h));
+                    if (h < std::min(h_min, t_event))
+                        fail(fmt::format("cannot re-equilibrate (FIRE did not converge at h = {:.3g} s)", h));
                     continue;
                 }
-                if (broke && h > t_event) {  // locate the failure in time: bisect the step
+                if (broke && h > t_event) {  // a break inside the solve: located in time by bisection
                     reject(0.5);
                     continue;
+                }
+                const std::vector<BondRatio> ratios_after = bond_ratios(world);
+                const BondEventEstimate bonds = estimate_bond_events(ratios_before, ratios_after, h);
+                bool event = broke;
+                if (bonds.first_crossing <= h) {
+                    // A bond would have broken inside the step, at first_crossing (secant in time). The
+                    // event is taken at the step's end when that is within t_event; else the step is
+                    // retried to just past the estimate.
+                    if (h - bonds.first_crossing > t_event) {
+                        const double aim = bonds.first_crossing + 0.5 * t_event;
+                        reject(1.0);
+                        ++st.location_solves;
+                        h = aim;
+                        continue;
+                    }
+                    event = true;
+                } else if (bonds.time_to_failure <= t_event) {
+                    event = true;  // one reaches its strength within the time tolerance
                 }
                 const std::vector<ViscousSample> after = viscous_displacements(world);
                 const double rho = have_previous
                                        ? viscous_rate_indicator(previous_before, before, after, h_previous, h)
                                        : 0.0;
-                if (!broke && have_previous && rho > 2.0 * p.rate_tolerance && h > h_min) {
+                if (!event && have_previous && rho > 2.0 * p.rate_tolerance && h > h_min) {
                     reject(std::max(0.3, 0.9 * p.rate_tolerance / rho));
                     h = std::max(h, h_min);
                     continue;
@@ -211,8 +236,9 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                 ++st.steps;
                 h_used = h;
                 cycles_step = r.cycles;
-                if (broke) {
+                if (event) {
                     ++st.events;
+                    break_bonds_due(world, ratios_before, ratios_after, h, t_event);
                     const std::size_t n_before = world.cracks().size();
                     const bool settled = cascade(st, platen);
                     events.push_back({{"stage", st.index},
@@ -232,6 +258,9 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                     h_previous = h;
                     have_previous = true;
                     h = std::clamp(h * growth, h_min, h_max);
+                    // Bond proximity (PSC, Potyondy 2007): aim the next step at the first bond's failure
+                    // time at its present rate, a little past it, so the next trial brackets it.
+                    h = std::min(h, bonds.time_to_failure + 0.5 * t_event);
                 }
                 const RockGauges g = sample();
                 if (failure_reason.empty() && g.axial_strain >= p.failure_strain) {
@@ -282,6 +311,7 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                               {"creep_steps", st.steps},
                               {"rejected_steps", st.rejected},
                               {"events", st.events},
+                              {"event_location_solves", st.location_solves},
                               {"load_cycles", st.load_cycles},
                               {"step_cycles", st.cycles},
                               {"cascade_cycles", st.cascade_cycles},

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "engine/models/burgers_creep_step.hpp"
+#include "engine/models/parallel_bond.hpp"
 
 namespace creepdem {
 
@@ -94,6 +96,62 @@ double viscous_rate_indicator(const std::vector<ViscousSample>& a, const std::ve
         max_diff = std::max(max_diff, std::abs(r_new - r_old));
     }
     return max_rate > 0.0 ? max_diff / max_rate : 0.0;
+}
+
+std::vector<BondRatio> bond_ratios(World& world) {
+    // Ball-ball bonds only: the World installs no bonds with walls (and logs cracks of ball tables).
+    std::vector<BondRatio> out;
+    const auto& t = world.ball_table<ParallelBondModel>();
+    for (std::size_t k = 0; k < t.size(); ++k)
+        if (t.state[k].bonded) out.push_back({t.pair[k].i, t.pair[k].j, false, k, ParallelBondModel::failure_ratio(t.state[k])});
+    return out;
+}
+
+namespace {
+
+// Walks `after` with the matching entry of `before` (both sorted by table and pair), calling
+// f(after entry, ratio before or NaN when the bond is new).
+template <class F>
+void for_each_bond_pair(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, F&& f) {
+    auto key = [](const BondRatio& b) { return std::tuple(b.with_wall, b.i, b.j); };
+    std::size_t ib = 0;
+    for (const BondRatio& a : after) {
+        while (ib < before.size() && key(before[ib]) < key(a)) ++ib;
+        const bool found = ib < before.size() && key(before[ib]) == key(a);
+        f(a, found ? before[ib].ratio : std::numeric_limits<double>::quiet_NaN());
+    }
+}
+
+}  // namespace
+
+BondEventEstimate estimate_bond_events(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, double h) {
+    BondEventEstimate e;
+    for_each_bond_pair(before, after, [&](const BondRatio& a, double s0) {
+        if (a.ratio >= 1.0) {
+            // Linear in time from s0 (< 1: it did not break before the step) to a.ratio.
+            const double frac = std::isfinite(s0) && s0 < 1.0 ? (1.0 - s0) / (a.ratio - s0) : 0.0;
+            e.first_crossing = std::min(e.first_crossing, frac * h);
+        } else if (std::isfinite(s0) && a.ratio > s0 && h > 0.0) {
+            const double rate = (a.ratio - s0) / h;
+            e.time_to_failure = std::min(e.time_to_failure, (1.0 - a.ratio) / rate);
+        }
+    });
+    return e;
+}
+
+std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, const std::vector<BondRatio>& after,
+                            double h, double t_event) {
+    auto& ball = world.ball_table<ParallelBondModel>();
+    std::size_t broken = 0;
+    for_each_bond_pair(before, after, [&](const BondRatio& a, double s0) {
+        const bool due = a.ratio >= 1.0 ||
+                         (std::isfinite(s0) && a.ratio > s0 && h > 0.0 && (1.0 - a.ratio) * h / (a.ratio - s0) <= t_event);
+        if (!due) return;
+        ParallelBondModel::force_break(ball.state[a.index]);
+        ++broken;
+    });
+    world.log_pending_cracks();
+    return broken;
 }
 
 }  // namespace creepdem

@@ -6,6 +6,8 @@
 // converges. h = 0 is a solve with the dashpots locked (load changes, cascades).
 
 #include <cstdint>
+#include <limits>
+#include <vector>
 #include <optional>
 
 #include "engine/fire.hpp"
@@ -52,5 +54,29 @@ std::vector<ViscousSample> viscous_displacements(World& world);
 /// viscous displacement over a step: (after - before)/h for two consecutive steps); 0 when nothing flows.
 double viscous_rate_indicator(const std::vector<ViscousSample>& before_previous, const std::vector<ViscousSample>& before,
                               const std::vector<ViscousSample>& after, double h_previous, double h);
+
+/// The failure ratio (ParallelBondModel::failure_ratio) of every ball-ball parallel bond, keyed by the
+/// pair, in table order; `index` is the row in the table now.
+struct BondRatio {
+    std::uint32_t i, j;
+    bool with_wall;
+    std::size_t index;
+    double ratio;
+};
+std::vector<BondRatio> bond_ratios(World& world);
+
+/// Where the bonds stand after a trial creep step of length h evaluated with failure suspended,
+/// from their ratios before and after it, each taken as linear in time over the step (the secant of
+/// the event location; ../shared/creep-timestepping.md section 7).
+struct BondEventEstimate {
+    double first_crossing = std::numeric_limits<double>::infinity();   ///< time into the step at which the first bond reaches 1 [s]
+    double time_to_failure = std::numeric_limits<double>::infinity();  ///< after the step, the least (1 - s)/s_dot of the rising bonds below 1 [s]
+};
+BondEventEstimate estimate_bond_events(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, double h);
+
+/// Breaks every bond of `after` (the World's state now) that has reached its strength or would within
+/// t_event at its rate over the step, and logs their cracks; returns how many.
+std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, const std::vector<BondRatio>& after,
+                            double h, double t_event);
 
 }  // namespace creepdem

@@ -25,8 +25,10 @@
 // pb_state 0). Bonds are installed explicitly, by World::install_bonds (specimen genesis), which
 // calls create_bonded(); that is also where per-contact strengths are drawn.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -131,6 +133,33 @@ struct ParallelBondModel {
     }
     static double shear_stress(const State& s) { return std::abs(s.bond_fs) / s.area; }
     static double shear_strength(const State& s) { return s.cohesion + (s.bond_fn / s.area) * s.tan_friction; }
+
+    /// How close the bond is to breaking: max(sigma/sigma_c, tau/tau_c), >= 1 exactly when update()
+    /// breaks it (tau_c <= 0 counts as broken in shear); -inf for no bond. The event location of the
+    /// physical-time creep solver works on it (PSC, Potyondy 2007).
+    static double failure_ratio(const State& s) {
+        if (!s.bonded) return -std::numeric_limits<double>::infinity();
+        const double tension = tensile_stress(s) / s.tensile_strength;
+        const double tau = shear_stress(s), tau_c = shear_strength(s);
+        const double shear = tau_c > 0.0 ? tau / tau_c : std::numeric_limits<double>::infinity();
+        return std::max(tension, shear);
+    }
+    /// Breaks the bond now, in the mode nearer its strength (an event located in time by the creep
+    /// solver, whose stress is within its tolerance of the strength); logged like any break.
+    static void force_break(State& s) {
+        if (!s.bonded) return;
+        const double tension = tensile_stress(s) / s.tensile_strength;
+        const double tau = shear_stress(s), tau_c = shear_strength(s);
+        const bool shear = !(tau_c > 0.0) || tau / tau_c > tension;
+        s.failure_stress = shear ? tau : tensile_stress(s);
+        s.failure_strength = shear ? tau_c : s.tensile_strength;
+        s.fracture_energy += bond_strain_energy(s);
+        s.bond_fn = s.bond_fs = s.bond_moment = 0.0;
+        s.bonded = false;
+        s.pending_crack = static_cast<std::uint8_t>(shear ? CrackType::Shear : CrackType::Tension);
+        s.fn = s.linear.fn;
+        s.fs = s.linear.fs;
+    }
 };
 
 /// Returns what is wrong with a parameter set, or an empty string if it is valid.
@@ -147,7 +176,8 @@ inline ContactForce ParallelBondModel::update(State& s, const ContactKinematics&
         const double sigma = tensile_stress(s);
         CrackType broke{};
         double stress = 0.0, strength = 0.0;
-        if (sigma >= s.tensile_strength) {
+        if (!k.bonds_may_break) {
+        } else if (sigma >= s.tensile_strength) {
             broke = CrackType::Tension;
             stress = sigma;
             strength = s.tensile_strength;
