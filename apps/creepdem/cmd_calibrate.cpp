@@ -1,6 +1,7 @@
 // `creepdem calibrate`: scale a UCS scenario's moduli and bond strengths until its E50 and UCS hit
 // the targets (src/calibrate/ucs_calibration.hpp; first slice of issue 7 item 4).
 
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -60,10 +61,20 @@ void register_calibrate(CLI::App& app, Action& action) {
     creep->add_option("--out", c->out, "output directory")->required();
     auto lab_file = std::make_shared<std::string>();
     auto lab_read = std::make_shared<LabReadOptions>();
-    creep->add_option("--lab", *lab_file,
-                      "laboratory CSV (as for creepdem fit): compare the best run with it as `creepdem compare` does and "
-                      "write <out>/compare.json and <out>/compare.png")
-        ->check(CLI::ExistingFile);
+    CLI::Option* lab_option =
+        creep->add_option("--lab", *lab_file,
+                          "laboratory CSV (as for creepdem fit): after the iteration, run the best parameters once over "
+                          "all the stages found in it (<out>/verify/), compare that run with it as `creepdem compare` "
+                          "does (per-stage and overall errors, <out>/compare.json, <out>/compare.png) and say per stage "
+                          "whether it matches")
+            ->check(CLI::ExistingFile);
+    creep->add_flag("--no-verify", [c](std::int64_t) { c->verify = false; },
+                    "with --lab: no verification run; compare the best calibration run (first stage only) instead")
+        ->needs(lab_option);
+    creep->add_option("--match-tolerance", c->match_tolerance,
+                      "with --lab: a verified stage matches when its DEM-vs-laboratory average relative error is at "
+                      "most this fraction (default 0.03, the paper's 3 %)")
+        ->needs(lab_option);
     add_lab_read_options(creep, *lab_read);
     creep->callback([c, jacobian, lab_file, lab_read, &action] {
         c->targets.jacobian = *jacobian == "runs" ? calibrate::InitialJacobian::Runs : calibrate::InitialJacobian::Analytic;

@@ -15,8 +15,9 @@ export OMP_WAIT_POLICY=PASSIVE
 
 # 2. BBM parameters -> DEM micro-parameters: short creep runs of the first stage (2 MPa, 24 h) on a
 #    411-grain specimen, 5-13 s each (docs/calibration.md section 9.2). Exit 1 = not converged.
-#    --lab: the best run against the laboratory curve (its stage 1), creep/compare.json and the
-#    overlay creep/compare.png.
+#    --lab: then one verification run of the best parameters over all five laboratory stages
+#    (creep/verify/, ~10 s), compared with the curve per stage and overall: creep/compare.json, the
+#    overlay creep/compare.png, and per stage whether it matches (docs/calibration.md section 9.3).
 "$creepdem" calibrate-creep examples/calibration/creep_tiny.toml --fit "$out/fit_bbm/fit.json" \
   --lab "$lab" --tolerance 0.01 --out "$out/creep"
 

@@ -4,4 +4,5 @@ target_sources(creepdem_lib PRIVATE
   ucs_calibration.cpp
   creep_secant.cpp
   creep_calibration.cpp
+  creep_verification.cpp
 )

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "calibrate/creep_verification.hpp"
 #include "calibrate/parallel_runs.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -202,6 +203,12 @@ int run_creep_calibration(const CreepCalibrationOptions& o) {
     t.stress = protocol.stages.front().stress;
     t.duration = protocol.stages.front().duration;
     validate(t);
+    if (o.lab && o.verify) {  // the verification's stage list and tolerance are checked before any run
+        lab_creep_stages(*o.lab);
+        if (!(o.match_tolerance > 0.0) || !std::isfinite(o.match_tolerance)) {
+            throw InputError(fmt::format("--match-tolerance must be > 0, got {}", o.match_tolerance));
+        }
+    }
     const double phi = creep_share(base, protocol.time_scale, o.threads);  // also makes the specimen once, before any run
     ensure_directory(o.out);
 
@@ -210,6 +217,14 @@ int run_creep_calibration(const CreepCalibrationOptions& o) {
                 o.scenario.string().c_str(), o.fit.string().c_str(), t.stress / 1e6, t.duration / 3600.0,
                 protocol.time_scale, phi, 100.0 * t.tolerance);
     const CreepMeasures target = bbm_stage_measures(t.fit, t.stress, t.duration);
+    if (o.lab) {
+        const lab::LabStage& first = o.lab->stages.front();
+        if (std::abs(first.stress - t.stress) > 0.01 * t.stress) {
+            std::printf("  note: the scenario's first stage (%.4g MPa) is not the laboratory's stage 1 (%.4g MPa); the "
+                        "iteration calibrates on the scenario's\n",
+                        t.stress / 1e6, first.stress / 1e6);
+        }
+    }
     std::printf("  target (fitted BBM): instantaneous strain %.5g %%, creep strain %.5g %%\n",
                 100.0 * target.instantaneous_strain, 100.0 * target.creep_strain);
     std::printf("  iter  run  modulus x  viscosity x   inst. [%%]  creep [%%]  inst. err  creep err  curve ARE\n");
@@ -290,16 +305,29 @@ int run_creep_calibration(const CreepCalibrationOptions& o) {
         {"best_run", best.run},
         {"calibrated_parameters", parameters_json(dem, creep_calibration_scenario(base, dem))},
     };
-    if (o.lab) {
-        doc["lab_comparison"] = compare_best_run(o.out / fmt::format("run_{}", best.run) / "history.csv", *o.lab, o.fit, o.out);
-    }
-    write_json_atomically(o.out / "calibration.json", doc);
     std::printf("  %s after %zu run(s); best run %d: modulus x %.5f, viscosity x %.5f\n",
                 result.converged ? "converged" : "NOT converged", result.steps.size(), best.run, best.modulus_factor,
                 best.viscosity_factor);
+    bool verification_ran = true;
+    if (o.lab && o.verify) {
+        VerificationOptions vo;
+        vo.run_dir = o.out / "verify";
+        vo.compare_dir = o.out;
+        vo.fit_file = o.fit;
+        vo.threads = o.threads * t.jobs;  // one run: the cores the side-by-side runs had (bit-identical for any count)
+        vo.match_tolerance = o.match_tolerance;
+        Scenario calibrated = creep_calibration_scenario(base, dem);
+        calibrated.name = base.name;
+        bool all_match = false;
+        doc["verification"] = run_verification(calibrated, *o.lab, vo, all_match);
+        verification_ran = !doc["verification"].contains("run_error");
+    } else if (o.lab) {
+        doc["lab_comparison"] = compare_best_run(o.out / fmt::format("run_{}", best.run) / "history.csv", *o.lab, o.fit, o.out);
+    }
+    write_json_atomically(o.out / "calibration.json", doc);
     std::printf("  calibrated parameters: %s\n  wrote %s\n", doc["calibrated_parameters"].dump().c_str(),
                 (o.out / "calibration.json").string().c_str());
-    return result.converged ? kExitOk : kExitSimulationFailure;
+    return result.converged && verification_ran ? kExitOk : kExitSimulationFailure;
 }
 
 }  // namespace creepdem::calibrate

@@ -3,9 +3,11 @@
 // Burgers-contact and bond moduli and viscosities of a creep scenario from the BBM parameters that
 // `creepdem fit --model bbm` wrote to fit.json, by the Broyden iteration of creep_secant.hpp on
 // short DEM creep runs (the scenario's first stage only). Each run is written to <out>/run_<k>/;
-// the iterations go to <out>/calibration.json. With a laboratory curve, the best run's history is
-// compared with it as `creepdem compare` does (lab/curve_compare.hpp, compare_report.hpp):
-// <out>/compare.json and <out>/compare.png.
+// the iterations go to <out>/calibration.json. With a laboratory curve, the best parameters are run
+// once over every laboratory stage (<out>/verify/, creep_verification.hpp) and that run is compared
+// with the curve as `creepdem compare` does (lab/curve_compare.hpp, compare_report.hpp):
+// <out>/compare.json and <out>/compare.png. Without the verification (verify = false) the best
+// calibration run, first stage only, is compared instead.
 
 #include <filesystem>
 #include <optional>
@@ -46,6 +48,8 @@ struct CreepCalibrationOptions {
     int threads = 1;       ///< OpenMP threads per run
     /// The laboratory curve (`--lab`), read and staged before any run so that a bad file costs none.
     std::optional<lab::StagedCurve> lab;
+    bool verify = true;             ///< with `lab`: the verification run over all its stages (`--no-verify`: off)
+    double match_tolerance = 0.03;  ///< a verified stage matches at DEM-vs-lab ARE <= this (`--match-tolerance`)
 };
 
 /// Runs the iteration, prints one line per run, writes calibration.json; 0 when converged, 1 if not.

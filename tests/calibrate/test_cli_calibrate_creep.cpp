@@ -1,7 +1,8 @@
 // `creepdem calibrate-creep`: bad input is refused before any run (exit 2, no output directory), and
 // one iteration on a tiny specimen (~150 grains, one stage of ~1e4 steps) writes calibration.json
-// with the target the fitted BBM gives and the mapped DEM parameters. With --lab, the overlay and
-// compare.json appear and their error is what an independent `creepdem compare` gives.
+// with the target the fitted BBM gives and the mapped DEM parameters. With --lab, the verification
+// run covers every stage of the laboratory file, and its errors are what an independent
+// `creepdem compare` of its history gives; with --lab --no-verify, the best run's stage 1 is compared.
 
 #include <gtest/gtest.h>
 
@@ -146,6 +147,20 @@ TEST(CalibrateCreepCli, BadLabFileExitsTwoBeforeAnyRun) {
     EXPECT_NE(err.find("strain_percent"), std::string::npos) << err;  // and its column
     EXPECT_FALSE(fs::exists(dir / "cal"));               // no run, not even the output directory
     EXPECT_FALSE(fs::exists(dir / "tiny.csv"));          // nor the specimen
+    // A well-formed file with a stage the DEM creep protocol cannot hold (tension) is refused as early.
+    write(dir / "tension.csv", "time_h,stress_MPa,strain_percent\n0,0,0\n1,2,0.2\n2,2,0.21\n3,2,0.22\n"
+                               "4,-2,-0.1\n5,-2,-0.11\n6,-2,-0.12\n");
+    EXPECT_EQ(run(dir, "calibrate-creep creep.toml --fit fit.json --lab tension.csv --out cal", err), 2);
+    EXPECT_NE(err.find("tension.csv: stage 2"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir / "cal"));
+    EXPECT_FALSE(fs::exists(dir / "tiny.csv"));
+    write(dir / "good.csv", "time_h,stress_MPa,strain_percent\n0,0,0\n1,2,0.2\n2,2,0.21\n3,2,0.22\n");
+    EXPECT_EQ(run(dir, "calibrate-creep creep.toml --fit fit.json --lab good.csv --match-tolerance 0 --out cal", err), 2);
+    EXPECT_NE(err.find("--match-tolerance"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir / "tiny.csv"));
+    EXPECT_EQ(run(dir, "calibrate-creep creep.toml --fit fit.json --no-verify --out cal", err), 2);  // needs --lab
+    EXPECT_NE(err.find("--lab"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir / "cal"));
 }
 
 TEST(CalibrateCreepCli, WithLabWritesTheOverlayAndTheErrorOfCompare) {
@@ -156,7 +171,7 @@ TEST(CalibrateCreepCli, WithLabWritesTheOverlayAndTheErrorOfCompare) {
     // fit.json with the fit's own error, from the real command (as a user runs it).
     ASSERT_EQ(run(dir, fmt::format("fit --model bbm '{}' --out fit", lab), err), 0) << err;
     const int rc = run(dir, fmt::format("calibrate-creep creep.toml --fit fit/fit.json --max-iterations 1 --lab '{}' "
-                                        "--out cal", lab), err);
+                                        "--no-verify --out cal", lab), err);
     ASSERT_TRUE(rc == 0 || rc == 1) << rc << "\n" << err;
     {
         std::ifstream out(dir / "stdout");
@@ -166,7 +181,9 @@ TEST(CalibrateCreepCli, WithLabWritesTheOverlayAndTheErrorOfCompare) {
     }
     EXPECT_TRUE(fs::exists(dir / "cal" / "compare.png"));
     ASSERT_TRUE(fs::exists(dir / "cal" / "compare.json"));
+    EXPECT_FALSE(fs::exists(dir / "cal" / "verify"));  // --no-verify: no verification run
     const auto cal = read_json(dir / "cal" / "calibration.json");
+    EXPECT_FALSE(cal.contains("verification"));
     const int best = cal["best_run"].get<int>();
     // Independent call: `creepdem compare` of the best run's history with the same lab file.
     ASSERT_EQ(run(dir, fmt::format("compare cal/run_{}/history.csv '{}' --out cmp", best, lab), err), 0) << err;
@@ -184,6 +201,93 @@ TEST(CalibrateCreepCli, WithLabWritesTheOverlayAndTheErrorOfCompare) {
     // The fit's own error beside it is fit.json's.
     EXPECT_EQ(block["fit_average_relative_error_percent"].get<double>(),
               read_json(dir / "fit" / "fit.json")["average_relative_error_percent"].get<double>());
+}
+
+// The verification run: a two-stage synthetic laboratory curve (2 and 4 MPa, 24 h each, hourly) made
+// by `creepdem synthetic-lab`, fitted, then calibrate-creep --lab on the 6 mm x 12 mm specimen
+// (one iteration of one stage, then one run of both stages: ~3e4 steps in all, a few seconds).
+TEST(CalibrateCreepCli, VerificationRunCoversEveryLabStageAndEqualsCompare) {
+    test::ScratchDir dir("calibcreepcli");
+    write(dir / "creep.toml", kScenario);
+    std::string err;
+    ASSERT_EQ(run(dir, "synthetic-lab --model bbm --E1 2e8 --eta1 2.9e12 --E2 1e8 --eta2 8e12 --E3 9.5e8 "
+                       "--stresses 2e6,4e6 --stage-duration 86400 --interval 3600 --noise 3e-6 --seed 7 --out lab2.csv",
+                  err), 0) << err;
+    ASSERT_EQ(run(dir, "fit --model bbm lab2.csv --out fit", err), 0) << err;
+    const int rc = run(dir, "calibrate-creep creep.toml --fit fit/fit.json --max-iterations 1 --jobs 1 --lab lab2.csv "
+                            "--out cal", err);
+    ASSERT_TRUE(rc == 0 || rc == 1) << rc << "\n" << err;
+    const auto cal = read_json(dir / "cal" / "calibration.json");
+    ASSERT_TRUE(cal.contains("verification")) << cal.dump(2);
+    const auto& v = cal["verification"];
+    ASSERT_FALSE(v.contains("run_error")) << v.dump(2);
+    EXPECT_FALSE(cal.contains("lab_comparison"));  // replaced by the verification
+
+    // As many stages as the laboratory file (2, by the synthetic-lab command), in the run itself too,
+    // at the laboratory's stresses, with the scenario's time scale.
+    ASSERT_EQ(v["stages"].size(), 2u);
+    const auto summary = read_json(dir / "cal" / "verify" / "summary.json");
+    const auto& run_stages = summary["results"]["stages"];
+    ASSERT_EQ(run_stages.size(), 2u);
+    EXPECT_NEAR(run_stages[0]["stress_Pa"].get<double>(), 2e6, 1e-9 * 2e6);  // stress column exact in the file
+    EXPECT_NEAR(run_stages[1]["stress_Pa"].get<double>(), 4e6, 1e-9 * 4e6);
+    EXPECT_NEAR(run_stages[1]["duration_s"].get<double>(), 86400.0, 2e-6 * 86400.0);  // + the 1e-6 end margin
+    EXPECT_EQ(summary["results"]["time_scale"].get<double>(), 1e8);
+    EXPECT_EQ(cal["runs"].size(), 1u);  // the iteration itself stays on the first stage
+    EXPECT_EQ(read_json(dir / "cal" / "run_1" / "summary.json")["results"]["stages"].size(), 1u);
+
+    // Independent call: `creepdem compare` of the verification run's history with the same lab file.
+    ASSERT_EQ(run(dir, "compare cal/verify/history.csv lab2.csv --out cmp", err), 0) << err;
+    const auto theirs = read_json(dir / "cmp" / "compare.json");
+    const auto mine = read_json(dir / "cal" / "compare.json");
+    // Same inputs through the same functions: equal to the last bit, per stage and overall.
+    const double are = theirs["average_relative_error_percent"].get<double>();
+    ASSERT_TRUE(std::isfinite(are));
+    EXPECT_EQ(v["overall"]["dem_average_relative_error_percent"].get<double>(), are);
+    EXPECT_EQ(v["overall"]["dem_max_relative_error_percent"].get<double>(),
+              theirs["max_relative_error_percent"].get<double>());
+    EXPECT_EQ(mine["average_relative_error_percent"].get<double>(), are);
+    EXPECT_EQ(theirs["rows_outside_simulation"].get<int>(), 0);  // the run covers every laboratory row
+    ASSERT_EQ(theirs["stages"].size(), 2u);
+    const auto fit = read_json(dir / "fit" / "fit.json");
+    for (std::size_t k = 0; k < 2; ++k) {
+        EXPECT_EQ(v["stages"][k]["dem_average_relative_error_percent"].get<double>(),
+                  theirs["stages"][k]["average_relative_error_percent"].get<double>()) << k;
+        EXPECT_EQ(v["stages"][k]["rows_compared"], theirs["stages"][k]["rows"]) << k;
+        // The fit's own per-stage error beside it is fit.json's.
+        EXPECT_EQ(v["stages"][k]["fit_average_relative_error_percent"].get<double>(),
+                  fit["stages"][k]["average_relative_error_percent"].get<double>()) << k;
+    }
+    EXPECT_EQ(v["overall"]["fit_average_relative_error_percent"].get<double>(),
+              fit["average_relative_error_percent"].get<double>());
+    EXPECT_TRUE(fs::exists(dir / "cal" / "compare.png"));
+}
+
+// A laboratory stage far above the specimen's strength (60 MPa; the Table 7 rock's UCS is ~20 MPa):
+// the verification says plainly that the DEM specimen did not carry it, as the run's own summary
+// records, and that stage does not match (one 24 h stage of ~1e4 steps, then two: under 1 s).
+TEST(CalibrateCreepCli, VerificationNamesAStageTheSpecimenCannotCarry) {
+    test::ScratchDir dir("calibcreepcli");
+    write(dir / "creep.toml", kScenario);
+    write(dir / "fit.json", kFit);
+    std::string err;
+    ASSERT_EQ(run(dir, "synthetic-lab --model bbm --E1 2e8 --eta1 2.9e12 --E2 1e8 --eta2 8e12 --E3 9.5e8 "
+                       "--stresses 4e6,60e6 --stage-duration 86400 --interval 3600 --out lab.csv",
+                  err), 0) << err;
+    const int rc = run(dir, "calibrate-creep creep.toml --fit fit.json --max-iterations 1 --jobs 1 --lab lab.csv --out cal",
+                       err);
+    ASSERT_TRUE(rc == 0 || rc == 1) << rc << "\n" << err;
+    const auto summary = read_json(dir / "cal" / "verify" / "summary.json");
+    ASSERT_EQ(summary["results"]["stages"].size(), 2u);
+    ASSERT_FALSE(summary["results"]["stages"][1]["held"].get<bool>());  // the premise: 60 MPa is not carried
+    const auto cal = read_json(dir / "cal" / "calibration.json");
+    const auto& stage2 = cal["verification"]["stages"][1];
+    EXPECT_FALSE(stage2["stress_held"].get<bool>());
+    EXPECT_FALSE(stage2["matches"].get<bool>());
+    std::ifstream out(dir / "stdout");
+    const std::string text((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("DID NOT CARRY stage 2"), std::string::npos) << text;
+    EXPECT_NE(text.find("DOES NOT MATCH"), std::string::npos) << text;
 }
 
 }  // namespace
