@@ -140,6 +140,63 @@ TEST(Fire, ReachesTheEquilibriumOfLongDampedCyclingUnderAPlatenLoad) {
     EXPECT_LT(2 * r.cycles, cycles);
 }
 
+TEST(Fire, PredictorCoarseCorrectionAndDensityScalingReachTheSameEquilibrium) {
+    // The elastic (frictionless, bonded) lattice has one equilibrium under the platen force. The
+    // accelerated solve of the creep steps (a predicted start, the coarse axial correction, fictitious
+    // masses) must find the same one: the bonds are incremental, so a predictor whose move the
+    // contacts did not see as an increment would leave them at other forces and the grains elsewhere.
+    const double stress = 5e6;
+    Specimen plain, fast;
+    build(plain, 12, 14, 7);
+    build(fast, 12, 14, 7);
+    const double force = stress * plain.width;
+    const double y0 = platen_y(plain);
+    FireSettings fs;
+    fs.tolerance = 1e-11;
+    const FireResult a = fire_relax(plain.world, fs, FirePlaten{plain.top, -force});
+    ASSERT_TRUE(a.converged);
+    const double settlement = y0 - platen_y(plain);
+    ASSERT_GT(settlement, 0.0);
+
+    // A predictor of 10 % of the settlement as a uniform strain (10x a creep step's move, which is a
+    // step's creep strain, <= 1 % of the elastic one); the axial stiffness of the coarse correction 30 %
+    // off the secant one (it only sets the size of each correction, not the answer). A predicted move
+    // is made in one cycle, so the incremental bond laws remember it at second order: measured, the
+    // worst grain differs by 2.2e-5 of the settlement without a predictor, 2.3e-5 / 3.4e-5 / 9.8e-5
+    // with one of 10 / 35 / 70 % of it.
+    FireStart start;
+    const auto& p = fast.world.particles();
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        start.dx.push_back(0.0);
+        start.dy.push_back(-0.1 * settlement * p.y[i] / y0);
+        start.dtheta.push_back(0.0);
+    }
+    start.platen_dy = -0.1 * settlement;
+    FirePlaten platen{fast.top, -force};
+    platen.axial_stiffness = 1.3 * force / settlement;
+    platen.base_wall = fast.bottom;
+    platen.coarse_interval = 30;  // about two transit times of the 14 rows
+    FireSettings fd = fs;
+    fd.density_scaling = true;
+    const std::vector<double> mass_before = fast.world.particles().inv_mass;
+    const FireResult b = fire_relax(fast.world, fd, platen, &start);
+    std::printf("[ measured ] plain FIRE %llu cycles; predictor + coarse correction + density scaling %llu cycles\n",
+                static_cast<unsigned long long>(a.cycles), static_cast<unsigned long long>(b.cycles));
+    ASSERT_TRUE(b.converged);
+    EXPECT_EQ(fast.world.particles().inv_mass, mass_before);  // the real masses are back
+    // Same state to the path-memory bound of the test above (5e-5 of the settlement).
+    EXPECT_NEAR(platen_y(fast), platen_y(plain), 5e-5 * settlement);
+    double worst = 0.0, shift = 0.0;
+    const auto& pa = plain.world.particles();
+    const auto& pb = fast.world.particles();
+    for (std::size_t i = 0; i < pa.size(); ++i) shift += (pb.x[i] - pa.x[i]) / static_cast<double>(pa.size());
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        worst = std::max({worst, std::abs(pb.x[i] - pa.x[i] - shift), std::abs(pb.y[i] - pa.y[i])});
+    std::printf("[ measured ] worst grain position difference / settlement = %.3g\n", worst / settlement);
+    EXPECT_LT(worst, 5e-5 * settlement);
+    EXPECT_LT(b.cycles, a.cycles);  // what it is for (1,860 vs 2,660 here; 3-7x on creep specimens)
+}
+
 TEST(Fire, IsBitIdenticalForOneAndTwoThreads) {
     // Large enough (2,400 grains, > 1 sum block and > kMinParallelItems contacts) that the parallel
     // loops really split; a fixed number of cycles so both runs do the same work.

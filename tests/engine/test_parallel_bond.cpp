@@ -4,6 +4,7 @@
 // = 4 ulp), because the kernel does the same few floating-point operations as the closed form.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -165,6 +166,47 @@ TEST(ParallelBondModel, BendingBreaksInTensionWhenBetaMRbarOverIReachesSigmaC) {
     auto t = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     PB::update(t, kin(-1e-6, -0.5 * p.tensile_strength / kn_bar, 0.0, 0.0), 1.0);
     EXPECT_EQ(steps_to_break(t, kin(-1e-6, 0.0, 0.0, dtheta), 1000), 101);  // 200.5/2 = 100.25
+}
+
+TEST(ParallelBondModel, FailureRatioReachesOneAtTheBreakingStepAndForceBreakLogsTheNearerMode) {
+    // The physical-time creep solver suspends failure in trial steps and locates breaks on
+    // failure_ratio: it must reach 1 at exactly the step at which update() breaks the bond.
+    PB::Params p = table7();
+    p.cohesion = 40e6;
+    auto live = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto held = live;
+    const double delta = p.tensile_strength / ((live.kn_area / live.area) * 400.5);
+    const int breaks_at = steps_to_break(live, kin(-1e-6, -delta, 0.0, 0.0), 1000);
+    ASSERT_EQ(breaks_at, 401);
+    ContactKinematics suspended = kin(-1e-6, -delta, 0.0, 0.0);
+    suspended.bonds_may_break = false;
+    int reaches_one = -1;
+    for (int n = 1; n <= 1000 && reaches_one < 0; ++n) {
+        PB::update(held, suspended, 1.0);
+        if (PB::failure_ratio(held) >= 1.0) reaches_one = n;
+    }
+    EXPECT_EQ(reaches_one, breaks_at);
+    EXPECT_TRUE(held.bonded);  // suspended: still carrying its (over-strength) force
+    EXPECT_FALSE(PB::crack_pending(held));
+    // ratio = sigma/sigma_c in pure tension (the shear ratio is 0 here).
+    EXPECT_NEAR(PB::failure_ratio(held), 401.0 / 400.5, 1e-12);
+    PB::force_break(held);
+    EXPECT_FALSE(held.bonded);
+    ASSERT_TRUE(PB::crack_pending(held));
+    const CrackReport r = PB::take_crack(held);
+    EXPECT_EQ(r.type, CrackType::Tension);
+    EXPECT_DOUBLE_EQ(r.strength, p.tensile_strength);
+    EXPECT_EQ(held.bond_fn, 0.0);
+    EXPECT_EQ(held.fn, held.linear.fn);
+    EXPECT_EQ(PB::failure_ratio(held), -std::numeric_limits<double>::infinity());
+    // In shear at zero normal stress the ratio is tau/c, and force_break logs a shear crack.
+    auto sh = PB::create_bonded(table7(), pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    ContactKinematics shear = kin(-1e-6, 0.0, 0.9 * 11e6 / (sh.ks_area / sh.area), 0.0);
+    shear.bonds_may_break = false;
+    PB::update(sh, shear, 1.0);
+    EXPECT_NEAR(PB::failure_ratio(sh), 0.9, 1e-12);
+    PB::force_break(sh);
+    EXPECT_EQ(PB::take_crack(sh).type, CrackType::Shear);
 }
 
 TEST(ParallelBondModel, MohrCoulombApexBelowTheTensileStrengthGivesShearCracksInPullOut) {

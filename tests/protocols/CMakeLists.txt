@@ -2,6 +2,7 @@ creepdem_add_tests(creepdem_tests_protocols unit
   test_uniaxial_analysis.cpp
   test_creep_stages.cpp
   test_servo.cpp
+  test_bond_events.cpp
 )
 creepdem_add_tests(creepdem_tests_protocols_physics physics
   test_uniaxial_run.cpp
@@ -16,4 +17,7 @@ creepdem_add_tests(creepdem_tests_implicit_creep physics
 )
 creepdem_add_tests(creepdem_tests_creep_implicit_physics physics
   test_creep_implicit_run.cpp
+)
+creepdem_add_tests(creepdem_tests_creep_implicit_vs_explicit physics
+  test_creep_implicit_vs_explicit.cpp
 )
