@@ -314,6 +314,10 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
                 r.converged = true;
                 break;
             }
+            if (platen && world.walls()[platen->wall].p0.y < platen->collapse_y) {
+                r.collapsed = true;
+                break;
+            }
         }
     }
     step_back_and_stop(world, last_dt);  // the state the last check saw

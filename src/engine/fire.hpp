@@ -28,6 +28,7 @@
 // over fixed blocks in a fixed order.
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -71,6 +72,9 @@ struct FirePlaten {
     std::uint32_t base_wall = 0;
     std::uint64_t coarse_interval = 0;
     double coarse_gain = 1.0;
+    /// The solve stops (FireResult::collapsed) once the platen has moved below this height [m]: a
+    /// specimen that collapses has no equilibrium to find.
+    double collapse_y = -std::numeric_limits<double>::infinity();
 };
 
 struct FireResult {
@@ -78,6 +82,7 @@ struct FireResult {
     std::uint64_t cycles = 0;
     double ratio = 0.0;          ///< unbalanced ratio (forces and moments) at the last check [-]
     double platen_error = 0.0;   ///< |wall.force.y + applied| / |applied| at the end [-]
+    bool collapsed = false;      ///< stopped because the platen passed FirePlaten::collapse_y
 };
 
 /// Relaxes the World to equilibrium from rest (velocities are zeroed first and at the end), from the

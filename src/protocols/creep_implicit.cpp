@@ -101,26 +101,43 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
         // the secant axial stiffness measured by the last load (none before the first).
         double axial_stiffness = 0.0;
         const std::uint64_t coarse_interval = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(2.0 * t_wave / dt_explicit));
-        FireSettings fs;  // load changes and cascades: real masses (the path of a cascade matters)
+        FireSettings fs;  // cascades: real masses (the path of a cascade decides which bonds break)
         fs.tolerance = p.equilibrium_tolerance;
         fs.max_cycles = p.max_relaxation_cycles;
-        FireSettings fs_creep = fs;  // creep steps: only the equilibrium matters
+        FireSettings fs_creep = fs;  // creep steps and load changes: fictitious masses (measured: a load
+                                     // solve took 30k cycles with real masses, 3.9k with scaled ones)
         fs_creep.density_scaling = true;
         const double h_min = p.min_step_factor * tau_min;
 
         // Cascade with the clock frozen: solves with the dashpots locked until a solve breaks no bond.
-        auto cascade = [&](StageLog& st, const FirePlaten& platen) -> bool {
+        // Cascade with the clock frozen: solves with the dashpots locked until a solve breaks no bond.
+        // Returns why it did not settle (empty when it did).
+        auto cascade = [&](StageLog& st, const FirePlaten& platen) -> std::string {
             std::uint64_t used = 0;
+            const std::size_t first = world.cracks().size();
             for (;;) {
                 const std::size_t before = world.cracks().size();
                 const FireResult r = creep_step(world, 0.0, fs, platen);
                 used += r.cycles;
                 total_cycles += r.cycles;
                 st.cascade_cycles += r.cycles;
-                if (!r.converged || used > p.max_cascade_cycles) return false;
-                if (world.cracks().size() == before) return true;
+                const std::size_t broken = world.cracks().size() - first;
+                if (r.collapsed)
+                    return fmt::format("runaway cascade: {} bonds broke and the specimen collapsed (axial strain past "
+                                       "failure_strain = {:g})", broken, p.failure_strain);
+                if (!r.converged)
+                    return fmt::format("runaway cascade: {} bonds broke and no equilibrium was found within "
+                                       "max_relaxation_cycles = {}", broken, p.max_relaxation_cycles);
+                if (used > p.max_cascade_cycles)
+                    return fmt::format("runaway cascade: {} bonds broke and the cascade went on past max_cascade_cycles = {}",
+                                       broken, p.max_cascade_cycles);
+                if (world.cracks().size() == before) return {};
             }
         };
+        // Below this platen height the specimen has failed (failure_strain): solves stop there.
+        const double collapse_y = world.walls()[rock.bottom].p0.y + (1.0 - p.failure_strain) * rock.h0;
+        AssemblyPositions load_from, load_to;  // the last load change's move, for the next one's predictor
+        double load_increment = 0.0;
 
         for (std::size_t si = 0; si < p.stages.size() && failure_reason.empty(); ++si) {
             StageLog st;
@@ -132,7 +149,8 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
             st.cracks_before = world.crack_counts().total();
             stage_number = static_cast<int>(si + 1);
             target = st.stress;
-            const FirePlaten platen{top, -target * rock.area};
+            FirePlaten platen{top, -target * rock.area};
+            platen.collapse_y = collapse_y;
             const double t_end = t + st.duration;
             const double h_max = p.max_step_fraction * st.duration;
             const double t_event = p.event_time_tolerance * st.duration;
@@ -148,11 +166,25 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
             load_platen.axial_stiffness = axial_stiffness;
             load_platen.base_wall = rock.bottom;
             load_platen.coarse_interval = coarse_interval;
-            const FireResult load = creep_step(world, 0.0, fs, load_platen);
+            const double increment = target - (si > 0 ? p.stages[si - 1].stress : 0.0);
+            const AssemblyPositions before_load = assembly_positions(world, top);
+            const std::optional<FireStart> load_guess =
+                load_increment != 0.0 ? predicted_move(load_from, load_to, increment / load_increment) : std::nullopt;
+            const FireResult load = creep_step(world, 0.0, fs_creep, load_platen, load_guess ? &*load_guess : nullptr);
             st.load_cycles += load.cycles;
             total_cycles += load.cycles;
-            if (!load.converged) fail("no equilibrium under the stage load (dashpots locked)");
-            else if (world.cracks().size() > c0 && !cascade(st, platen)) fail("runaway cascade at the load change");
+            if (load.collapsed) {
+                fail(fmt::format("the specimen collapsed under the stage load (axial strain past failure_strain = {:g})",
+                                 p.failure_strain));
+            } else if (!load.converged) {
+                fail("no equilibrium under the stage load (dashpots locked)");
+            } else if (world.cracks().size() > c0) {
+                if (std::string why = cascade(st, platen); !why.empty()) fail(why + ", at the load change");
+            } else {  // an elastic load change: the predictor of the next one
+                load_from = before_load;
+                load_to = assembly_positions(world, top);
+                load_increment = increment;
+            }
             cycles_step = load.cycles;
             h_used = 0.0;
             const RockGauges held = sample();
@@ -176,9 +208,9 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                 const World backup = world;
                 const std::vector<ViscousSample> before = viscous_displacements(world);
                 const std::size_t cracks0 = world.cracks().size();
-                const std::optional<FireStart> predicted =
-                    have_previous ? linear_predictor(world, top, previous_positions, h_previous, h) : std::nullopt;
                 const AssemblyPositions positions_before = assembly_positions(world, top);
+                const std::optional<FireStart> predicted =
+                    have_previous ? predicted_move(previous_positions, positions_before, h / h_previous) : std::nullopt;
                 const std::vector<BondRatio> ratios_before = bond_ratios(world);
                 // The trial step evaluates the parallel bonds elastically: their failures are located
                 // in time below (secant on the failure ratio) before any is applied.
@@ -240,15 +272,12 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                     ++st.events;
                     break_bonds_due(world, ratios_before, ratios_after, h, t_event);
                     const std::size_t n_before = world.cracks().size();
-                    const bool settled = cascade(st, platen);
+                    const std::string why = cascade(st, platen);
                     events.push_back({{"stage", st.index},
                                       {"physical_time_s", t},
                                       {"bonds_broken", world.cracks().size() - cracks0},
                                       {"in_cascade", world.cracks().size() - n_before}});
-                    if (!settled) {
-                        fail(fmt::format("runaway cascade: {} bonds broke and equilibrium was not regained within {} cycles",
-                                         world.cracks().size() - cracks0, p.max_cascade_cycles));
-                    }
+                    if (!why.empty()) fail(why);
                     h = h_min;
                     have_previous = false;
                 } else {

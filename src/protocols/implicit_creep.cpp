@@ -33,22 +33,19 @@ AssemblyPositions assembly_positions(const World& world, std::uint32_t platen_wa
     return {p.x, p.y, p.theta, world.walls()[platen_wall].p0.y};
 }
 
-std::optional<FireStart> linear_predictor(const World& world, std::uint32_t platen_wall, const AssemblyPositions& before,
-                                          double h_previous, double h) {
-    const ParticleStore& p = world.particles();
-    const std::size_t n = p.size();
-    if (before.x.size() != n || !(h_previous > 0.0)) return std::nullopt;
-    const double f = h / h_previous;
+std::optional<FireStart> predicted_move(const AssemblyPositions& from, const AssemblyPositions& to, double factor) {
+    const std::size_t n = to.x.size();
+    if (from.x.size() != n || !std::isfinite(factor)) return std::nullopt;
     FireStart s;
     s.dx.resize(n);
     s.dy.resize(n);
     s.dtheta.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-        s.dx[i] = f * (p.x[i] - before.x[i]);
-        s.dy[i] = f * (p.y[i] - before.y[i]);
-        s.dtheta[i] = f * (p.theta[i] - before.theta[i]);
+        s.dx[i] = factor * (to.x[i] - from.x[i]);
+        s.dy[i] = factor * (to.y[i] - from.y[i]);
+        s.dtheta[i] = factor * (to.theta[i] - from.theta[i]);
     }
-    s.platen_dy = f * (world.walls()[platen_wall].p0.y - before.platen_y);
+    s.platen_dy = factor * (to.platen_y - from.platen_y);
     return s;
 }
 

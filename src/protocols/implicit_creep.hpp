@@ -32,10 +32,11 @@ struct AssemblyPositions {
     double platen_y = 0.0;
 };
 AssemblyPositions assembly_positions(const World& world, std::uint32_t platen_wall);
-/// The linear predictor (../shared/creep-timestepping.md section 7): the displacement of the last
-/// step, (now - before), scaled by h/h_previous; empty (nullopt) if the grain count changed.
-std::optional<FireStart> linear_predictor(const World& world, std::uint32_t platen_wall, const AssemblyPositions& before,
-                                          double h_previous, double h);
+/// A predicted move: factor x (to - from), for every grain and the platen; empty (nullopt) if the
+/// grain counts differ. The linear predictor of a creep step (../shared/creep-timestepping.md section
+/// 7) is the last step's move x h/h_previous; that of a load change the last load change's move x the
+/// ratio of the stress increments (the response is elastic, the dashpots locked).
+std::optional<FireStart> predicted_move(const AssemblyPositions& from, const AssemblyPositions& to, double factor);
 
 /// Shortest viscous time of the Burgers contacts, 1/|fastest eigenvalue| of the displacement-driven
 /// network over both directions (burgers_exponential.hpp) [s]; +inf without Burgers contacts.
