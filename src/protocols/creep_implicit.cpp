@@ -26,6 +26,10 @@ namespace creepdem {
 
 namespace {
 
+// Bond breaks on a load ramp are located to this fraction of the stress increment (and grouped
+// within it): 2 kPa of a 2 MPa step.
+constexpr double kLoadEventTolerance = 1e-3;
+
 struct StageLog {
     std::size_t index = 0;
     double stress = 0.0, duration = 0.0, start_time = 0.0;
@@ -33,6 +37,7 @@ struct StageLog {
     std::size_t cracks_before = 0, cracks_after = 0;
     std::uint64_t steps = 0, rejected = 0, cycles = 0, load_cycles = 0, cascade_cycles = 0, events = 0;
     std::uint64_t location_solves = 0;  // rejected trials that located a bond failure (secant)
+    std::uint64_t load_events = 0, load_location_solves = 0;  // the same on the load ramp
 };
 
 }  // namespace
@@ -160,32 +165,79 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                 failure_time = t;
             };
 
-            // The load change, clock frozen (dashpots locked), then any cascade it starts.
-            const std::size_t c0 = world.cracks().size();
-            FirePlaten load_platen = platen;  // the coarse correction with the last stage's stiffness
-            load_platen.axial_stiffness = axial_stiffness;
-            load_platen.base_wall = rock.bottom;
-            load_platen.coarse_interval = coarse_interval;
-            const double increment = target - (si > 0 ? p.stages[si - 1].stress : 0.0);
-            const AssemblyPositions before_load = assembly_positions(world, top);
-            const std::optional<FireStart> load_guess =
-                load_increment != 0.0 ? predicted_move(load_from, load_to, increment / load_increment) : std::nullopt;
-            const FireResult load = creep_step(world, 0.0, fs_creep, load_platen, load_guess ? &*load_guess : nullptr);
-            st.load_cycles += load.cycles;
-            total_cycles += load.cycles;
-            if (load.collapsed) {
-                fail(fmt::format("the specimen collapsed under the stage load (axial strain past failure_strain = {:g})",
-                                 p.failure_strain));
-            } else if (!load.converged) {
-                fail("no equilibrium under the stage load (dashpots locked)");
-            } else if (world.cracks().size() > c0) {
-                if (std::string why = cascade(st, platen); !why.empty()) fail(why + ", at the load change");
-            } else {  // an elastic load change: the predictor of the next one
-                load_from = before_load;
-                load_to = assembly_positions(world, top);
-                load_increment = increment;
-            }
-            cycles_step = load.cycles;
+            // The load change, clock frozen (dashpots locked): a quasi-static ramp of the platen stress
+            // from the last stage's to this one's. Trial solves evaluate the bonds elastically; a bond
+            // that would break is located on the ramp (secant on its failure ratio, linear in the load
+            // for an elastic response) to kLoadEventTolerance of the increment, broken there with any
+            // other within it, and its cascade solved (real masses, failure on) before the ramp goes on.
+            // So the cracks of a load change do not depend on the solver's fictitious path or masses.
+            const double from_stress = si > 0 ? p.stages[si - 1].stress : 0.0;
+            const double increment = target - from_stress;
+            std::uint64_t load_cycles_used = 0;
+            auto platen_at = [&](double fraction) {
+                FirePlaten pl = platen;
+                pl.applied_force_y = -(from_stress + fraction * increment) * rock.area;
+                return pl;
+            };
+            auto ramp = [&]() -> std::string {
+                double done = 0.0, trial = 1.0;
+                bool elastic = true;
+                const AssemblyPositions ramp_start = assembly_positions(world, top);
+                while (done < 1.0) {
+                    const double fraction = std::min(1.0, trial);
+                    const double d = fraction - done;
+                    FirePlaten pl = platen_at(fraction);  // the coarse correction with the last stage's stiffness
+                    pl.axial_stiffness = axial_stiffness;
+                    pl.base_wall = rock.bottom;
+                    pl.coarse_interval = coarse_interval;
+                    const World backup = world;
+                    const std::vector<BondRatio> before = bond_ratios(world);
+                    const std::size_t cracks_before = world.cracks().size();
+                    const std::optional<FireStart> guess =
+                        load_increment != 0.0 ? predicted_move(load_from, load_to, d * increment / load_increment) : std::nullopt;
+                    world.set_bond_failure(false);
+                    const FireResult r = creep_step(world, 0.0, fs_creep, pl, guess ? &*guess : nullptr);
+                    world.set_bond_failure(true);
+                    st.load_cycles += r.cycles;
+                    total_cycles += r.cycles;
+                    load_cycles_used += r.cycles;
+                    if (r.collapsed)
+                        return fmt::format("the specimen collapsed under the stage load (axial strain past failure_strain = {:g})",
+                                           p.failure_strain);
+                    if (!r.converged) return "no equilibrium under the stage load (dashpots locked)";
+                    const std::vector<BondRatio> after = bond_ratios(world);
+                    const BondEventEstimate e = estimate_bond_events(before, after, d);
+                    if (e.first_crossing > d) {  // no parallel bond reached its strength
+                        done = fraction;
+                        trial = 1.0;
+                        if (world.cracks().size() > cracks_before) {  // a smooth-joint bond broke in the solve
+                            elastic = false;
+                            if (std::string why = cascade(st, platen_at(done)); !why.empty()) return why + ", at the load change";
+                        }
+                        continue;
+                    }
+                    elastic = false;
+                    if (d - e.first_crossing > kLoadEventTolerance) {  // retry to just past the first break
+                        world = backup;
+                        ++st.load_location_solves;
+                        trial = done + e.first_crossing + 0.5 * kLoadEventTolerance;
+                        continue;
+                    }
+                    break_bonds_due(world, before, after, d, kLoadEventTolerance);
+                    done = fraction;
+                    trial = 1.0;
+                    ++st.load_events;
+                    if (std::string why = cascade(st, platen_at(done)); !why.empty()) return why + ", at the load change";
+                }
+                if (elastic) {  // an elastic load change: the predictor of the next one
+                    load_from = ramp_start;
+                    load_to = assembly_positions(world, top);
+                    load_increment = increment;
+                }
+                return {};
+            };
+            if (std::string why = ramp(); !why.empty()) fail(why);
+            cycles_step = load_cycles_used;
             h_used = 0.0;
             const RockGauges held = sample();
             st.held_row = hist.num_rows() - 1;
@@ -341,6 +393,8 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                               {"rejected_steps", st.rejected},
                               {"events", st.events},
                               {"event_location_solves", st.location_solves},
+                              {"load_events", st.load_events},
+                              {"load_location_solves", st.load_location_solves},
                               {"load_cycles", st.load_cycles},
                               {"step_cycles", st.cycles},
                               {"cascade_cycles", st.cascade_cycles},
