@@ -21,3 +21,6 @@ creepdem_add_tests(creepdem_tests_creep_implicit_physics physics
 creepdem_add_tests(creepdem_tests_creep_implicit_vs_explicit physics
   test_creep_implicit_vs_explicit.cpp
 )
+creepdem_add_tests(creepdem_tests_creep_implicit_failure_timing physics
+  test_creep_implicit_failure_timing.cpp
+)
