@@ -71,7 +71,7 @@ struct CreepProtocolDef {
     /// "explicit" (time-scaled PFC cycling, the default) or "implicit": creep in physical time, exact
     /// exponential creep steps between FIRE equilibrium solves (docs/creep-physical-time.md).
     std::string solver = "explicit";
-    double rate_tolerance = 0.2;            ///< implicit: target of the viscous-rate indicator rho [-]
+    double rate_tolerance = 0.025;          ///< implicit: target of the viscous-rate indicator rho [-] (0.2 moved failure times by 8 %: T6)
     double equilibrium_tolerance = 1e-6;    ///< implicit: FIRE unbalanced ratio [-]
     double event_time_tolerance = 1e-6;     ///< implicit: bond failures located to this x the stage duration [-]
     double max_step_fraction = 0.2;         ///< implicit: h <= this x the stage duration [-]

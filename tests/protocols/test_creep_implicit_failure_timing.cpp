@@ -11,14 +11,13 @@
 // event_time_tolerance 1e-10 moved the failure times by at most 0.045 % of the time since the stage
 // start (34 s at 23.8 h: 0.09 of the tolerance). rate_tolerance dominates the error.
 //
-// Measured while writing this test, at the default tolerances (rate_tolerance 0.2): the same bonds
+// Measured while writing this test, at the former default rate_tolerance 0.2: the same bonds
 // break in the same order, but the creep failures come 0.33 %, 0.87 %, 0.22 % and 8.4 % of their times
 // early, beyond the 0.5 % (the bond ratios rise slowly late in a stage, so the small error of
 // the creep trajectory at rho = 0.2, ~0.2 % of the creep strain, moves their crossing times a lot).
 // rate_tolerance 0.05 still misses two (0.43 %, 0.80 %: 1.6 x the tolerance); 0.025 meets it (0.71 x)
-// at 16 % more cycles than the default. The test therefore asserts the tolerance for
-// rate_tolerance = 0.025 and, at the default tolerances, the bonds, the order and the count, printing
-// the timing errors it measures.
+// at 16 % more cycles than 0.2. 0.025 is therefore the default, and the test asserts the issue's
+// tolerance at the default tolerances.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -114,12 +113,8 @@ TEST(CreepImplicitFailureTiming, BondsBreakAtTheReferenceTimesInTheReferenceOrde
     ASSERT_LE(creep_failures, 10u);
     ASSERT_GT(ref.cracks.back().time - ref.stage_start, 0.5 * 86400.0);
 
-    const Failures fine = run("rate_tolerance = 0.025\n", sp, "rate_0.025");
-    EXPECT_LE(compare(fine, ref, "rate_tolerance 0.025"), 1.0);
-
-    // The default tolerances: the same bonds, order and count; the timing errors are printed (see the top).
     const Failures dflt = run("", sp, "default");
-    compare(dflt, ref, "default tolerances");
+    EXPECT_LE(compare(dflt, ref, "default tolerances"), 1.0);
 }
 
 }  // namespace
