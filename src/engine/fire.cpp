@@ -184,6 +184,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         std::copy(p.vy.begin(), p.vy.end(), vy0.begin());
         std::copy(p.omega.begin(), p.omega.end(), w0.begin());
         world.step();  // F(x): v += dt F/m, x += dt v (walls move with their velocity)
+        world.set_time(saved_time);  // the clock stands still in a solve: cracks logged in it carry this time
         ++r.cycles;
         if (has_move) {
             impose_after(dt);

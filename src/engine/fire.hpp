@@ -15,9 +15,9 @@
 // PFC servo of protocols/servo.hpp: half the force error removed per cycle, k_w its contact
 // stiffness), outside FIRE's power and mixing. Measured on a bonded lattice: a platen given a
 // fictitious mass and made a FIRE degree of freedom took 4-8x more cycles (its slow mode kept the power
-// flipping sign). The grains keep their masses: only the equilibrium matters, and FIRE's gain is
-// near-critical damping at the World's timestep. The physical clock does not advance (world.time()
-// does, as a pseudo-time of the solve, and is put back at the end).
+// flipping sign). The grains keep their masses unless density_scaling is set: only the equilibrium
+// matters, and FIRE's gain is near-critical damping at the World's timestep. The physical clock does
+// not advance: world.time() is held, so cracks logged during a solve carry the physical time.
 //
 // Converged when the unbalanced ratio, mean over grains of (|F| + |M|/R) / mean contact force (PFC's
 // "average ratio" with the moments added: bonded grains can balance their forces long before their
