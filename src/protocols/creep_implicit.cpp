@@ -228,6 +228,10 @@ int run_creep_implicit(const Scenario& sc, const Specimen& sp, const RecorderOpt
                     trial = 1.0;
                     ++st.load_events;
                     if (std::string why = cascade(st, platen_at(done)); !why.empty()) return why + ", at the load change";
+                    rec.progress(std::min(1.0, t / total_duration),
+                                 fmt::format("stage {} load ramp at {:.4g} MPa of {:.3g}, cracks {}, cycles {}", st.index,
+                                             (from_stress + done * increment) / 1e6, target / 1e6,
+                                             world.crack_counts().total(), total_cycles));
                 }
                 if (elastic) {  // an elastic load change: the predictor of the next one
                     load_from = ramp_start;
