@@ -1,6 +1,7 @@
 #include "io/plot.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -81,6 +82,8 @@ std::string script_text(const LinePlot& plot, const std::string& png_name, const
         gp += "set ytics nomirror\nset y2tics\n";
         fmt::format_to(sink, "set y2label {}\n", gnuplot_quote(plot.y2_label));
     }
+    if (std::isfinite(plot.y_max)) fmt::format_to(sink, "set yrange [*:{:.17g}]\n", plot.y_max);
+    if (uses_y2 && std::isfinite(plot.y2_max)) fmt::format_to(sink, "set y2range [*:{:.17g}]\n", plot.y2_max);
     for (std::size_t i = 0; i < plot.markers.size(); ++i) {
         const VerticalMarker& m = plot.markers[i];
         fmt::format_to(sink, "set arrow {} from first {:.17g}, graph 0 to first {:.17g}, graph 1 nohead dt 2 lw 1.5 "

@@ -9,6 +9,7 @@
 // themselves); UTF-8 such as "ε" or "Pa·s" is fine.
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ struct LinePlot {
     std::vector<Series> series;
     std::vector<VerticalMarker> markers;
     std::string key_position = "right bottom";  ///< gnuplot "set key" position words
+    double y_max = std::numeric_limits<double>::quiet_NaN();   ///< top of the y axis; NaN = automatic
+    double y2_max = std::numeric_limits<double>::quiet_NaN();  ///< top of the y2 axis; NaN = automatic
 };
 
 /// Writes `png` with its `.gp` and `.dat` siblings (same stem). Throws InputError for an unusable

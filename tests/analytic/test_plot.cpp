@@ -86,6 +86,7 @@ TEST(RenderPng, WritesPngScriptAndDataWithY2AndMarkers) {
     EXPECT_NE(gp.find("axes x1y2"), std::string::npos);
     EXPECT_NE(gp.find("'it''s a \"title\" with_underscore^caret and a newline'"), std::string::npos);
     EXPECT_NE(gp.find("set arrow 1 from first 1,"), std::string::npos);
+    EXPECT_EQ(gp.find("set yrange"), std::string::npos);  // automatic unless y_max is given
     const std::string dat = read_all(dir / "out.dat");
     EXPECT_NE(dat.find("# index 1: cracks 'y2'"), std::string::npos);
     EXPECT_FALSE(has_temp_files(dir));
@@ -94,6 +95,20 @@ TEST(RenderPng, WritesPngScriptAndDataWithY2AndMarkers) {
     const std::string cmd = "cd '" + dir.string() + "' && gnuplot out.gp";
     EXPECT_EQ(std::system(cmd.c_str()), 0);
     EXPECT_TRUE(fs::exists(png));
+    fs::remove_all(dir);
+}
+
+TEST(RenderPng, AxisTopsWhenGiven) {
+    if (!gnuplot_available()) GTEST_SKIP() << "gnuplot not installed";
+    const fs::path dir = fresh_dir("tops");
+    LinePlot plot = sample_plot();
+    plot.y_max = 0.6;  // cuts the last strain sample (0.7) off, as strain_time_plot does for a collapse
+    plot.y2_max = 5.0;
+    render_png(plot, dir / "out.png");
+    const std::string gp = read_all(dir / "out.gp");
+    EXPECT_NE(gp.find("set yrange [*:0.59999999999999998]"), std::string::npos) << gp;
+    EXPECT_NE(gp.find("set y2range [*:5]"), std::string::npos) << gp;
+    EXPECT_TRUE(fs::exists(dir / "out.png"));
     fs::remove_all(dir);
 }
 
