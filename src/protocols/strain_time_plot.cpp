@@ -44,7 +44,7 @@ void write_strain_time_png(const HistoryTable& history, const std::vector<StageM
         if (before > 0.0 && strain.y.back() > 3.0 * before) {
             plot.y_max = 1.25 * before;
             plot.y2_max = std::max(1.0, 1.25 * cracks_before);
-            plot.title += fmt::format(" (at the end, off scale: {:.3g} % strain, {:g} cracks)", strain.y.back(), cracks.y.back());
+            plot.title += fmt::format(" [end off scale: {:.3g} %, {:g} cracks]", strain.y.back(), cracks.y.back());
         }
     }
     plot.series = {strain, cracks};
