@@ -63,20 +63,9 @@ std::vector<std::filesystem::path> write_compare_outputs(const std::filesystem::
     write_json_atomically(dir / "compare.json", compare_json(sim, lab, res));
     written.push_back(dir / "compare.json");
 
-    LinePlot plot;
-    plot.title = fmt::format("simulation vs laboratory (average relative error {:.2f} %)",
-                             100.0 * res.overall.mean_relative);
-    plot.x_label = "time [h]";
-    plot.y_label = "axial strain [%]";
-    plot.key_position = "left top";
-    Series data;
-    data.label = "laboratory";
-    data.style = SeriesStyle::Points;
-    data.color = "#0072B2";
-    for (std::size_t r = 0; r < lab.curve.size(); ++r) {
-        data.x.push_back(lab.curve.time[r] / 3600.0);
-        data.y.push_back(lab.curve.strain[r] * 100.0);
-    }
+    LinePlot plot = lab_strain_plot(
+        lab.curve, fmt::format("simulation vs laboratory (average relative error {:.2f} %)", 100.0 * res.overall.mean_relative),
+        "laboratory");
     Series simulated;
     simulated.label = "simulation";
     simulated.color = "#D55E00";
@@ -84,7 +73,7 @@ std::vector<std::filesystem::path> write_compare_outputs(const std::filesystem::
         simulated.x.push_back((sim.time[i] + res.time_shift) / 3600.0);
         simulated.y.push_back(sim.strain[i] * 100.0);
     }
-    plot.series = {data, simulated};
+    plot.series.push_back(simulated);
     render_png(plot, dir / "compare.png");
     written.push_back(dir / "compare.png");
     return written;

@@ -159,6 +159,24 @@ void model_curve(const StagedCurve& staged, const analytic::AnalyticModel& model
     strain = superposed_strain(model, steps, time);
 }
 
+LinePlot lab_strain_plot(const LabCurve& lab, const std::string& title, const std::string& data_label) {
+    LinePlot plot;
+    plot.title = title;
+    plot.x_label = "time [h]";
+    plot.y_label = "axial strain [%]";
+    plot.key_position = "left top";
+    Series data;
+    data.label = data_label;
+    data.style = SeriesStyle::Points;
+    data.color = "#0072B2";
+    for (std::size_t r = 0; r < lab.size(); ++r) {
+        data.x.push_back(lab.time[r] / 3600.0);
+        data.y.push_back(lab.strain[r] * 100.0);
+    }
+    plot.series = {data};
+    return plot;
+}
+
 std::vector<std::filesystem::path> write_fit_outputs(const std::filesystem::path& dir, const StagedCurve& staged,
                                                      const FitResult& fit) {
     ensure_directory(dir);
@@ -166,21 +184,11 @@ std::vector<std::filesystem::path> write_fit_outputs(const std::filesystem::path
     write_json_atomically(dir / "fit.json", fit_json(staged, fit));
     written.push_back(dir / "fit.json");
 
-    LinePlot plot;
-    plot.title = fmt::format("{} fit to {} (average relative error {:.2f} %)", model_name(fit.model),
-                             std::filesystem::path(staged.curve.source).filename().string(),
-                             100.0 * fit.errors.mean_relative);
-    plot.x_label = "time [h]";
-    plot.y_label = "axial strain [%]";
-    plot.key_position = "left top";
-    Series data;
-    data.label = "laboratory data";
-    data.style = SeriesStyle::Points;
-    data.color = "#0072B2";
-    for (std::size_t r = 0; r < staged.curve.size(); ++r) {
-        data.x.push_back(staged.curve.time[r] / 3600.0);
-        data.y.push_back(staged.curve.strain[r] * 100.0);
-    }
+    LinePlot plot = lab_strain_plot(staged.curve,
+                                    fmt::format("{} fit to {} (average relative error {:.2f} %)", model_name(fit.model),
+                                                std::filesystem::path(staged.curve.source).filename().string(),
+                                                100.0 * fit.errors.mean_relative),
+                                    "laboratory data");
     Series model;
     model.label = fmt::format("{} fit", model_name(fit.model));
     model.color = "#D55E00";
@@ -190,7 +198,7 @@ std::vector<std::filesystem::path> write_fit_outputs(const std::filesystem::path
         model.x.push_back(t[i] / 3600.0);
         model.y.push_back(e[i] * 100.0);
     }
-    plot.series = {data, model};
+    plot.series.push_back(model);
     render_png(plot, dir / "fit.png");
     written.push_back(dir / "fit.png");
     return written;

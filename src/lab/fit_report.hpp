@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/plot.hpp"
 #include "lab/creep_fit.hpp"
 
 namespace creepdem::lab {
@@ -24,6 +25,10 @@ nlohmann::json error_json(const ErrorStats& stats, const StagedCurve& staged);
 /// A dense model curve over the whole test (with the jumps at the steps drawn vertically), for plots.
 void model_curve(const StagedCurve& staged, const analytic::AnalyticModel& model, std::vector<double>& time,
                  std::vector<double>& strain);
+
+/// The strain-time plot of a laboratory curve (axial strain [%] against time [h], the measured rows as
+/// points, labelled `data_label`) that fit.png and compare.png add their model or simulated curve to.
+LinePlot lab_strain_plot(const LabCurve& lab, const std::string& title, const std::string& data_label);
 
 /// Writes fit.json and fit.png (+ .gp, .dat) into `dir`; returns the paths written.
 std::vector<std::filesystem::path> write_fit_outputs(const std::filesystem::path& dir, const StagedCurve& staged,

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "specimen/genesis.hpp"
+
 namespace creepdem::test {
 
 /// The [contacts.ball_ball], [contacts.ball_wall] and [contacts.bond] tables of Table 7, with the bonds'
@@ -45,6 +47,24 @@ file = "unused.csv"
 [contacts]
 bond_gap_tolerance = 1e-6
 )" + contacts_extra + table7_contact_tables(cohesion);
+}
+
+/// The [contacts.creep] table of Table 7 (Burgers, E1 = E2 = 0.1 GPa) with the physical viscosities
+/// (eta1 = 2.16e11, eta2 = 2.16e12 Pa s, the paper's values x its time scale) divided by `divisor`.
+inline std::string table7_creep_table(double divisor = 1.0) {
+    return "[contacts.creep]\nmodel = \"burgers\"\nkelvin_modulus = 0.1e9\nkelvin_viscosity = " + std::to_string(2.16e11 / divisor) +
+           "\nmaxwell_modulus = 0.1e9\nmaxwell_viscosity = " + std::to_string(2.16e12 / divisor) + "\nfriction = 0.5\n";
+}
+
+/// The tiny bonded specimen of the creep tests: 10 mm x 20 mm, ~400 grains (genesis seed 5).
+inline Specimen tiny_rock_specimen() {
+    GenesisDef g;
+    g.width = 0.01;
+    g.height = 0.02;
+    g.effective_modulus = 1.45e9;
+    g.stiffness_ratio = 1.5;
+    g.seed = 5;
+    return make_specimen(g, 1);
 }
 
 }  // namespace creepdem::test

@@ -33,7 +33,6 @@
 #include "protocols/creep.hpp"
 #include "rock_scenario.hpp"
 #include "scratch_dir.hpp"
-#include "specimen/genesis.hpp"
 
 namespace creepdem {
 namespace {
@@ -42,21 +41,10 @@ std::string scenario(const std::string& tolerances) {
     // Table 7 bonds (cohesion 11 MPa) with strength scatter (sd 3 MPa tensile, 1.5 MPa cohesion).
     std::string s = test::rock_scenario_head("creep_t6", 11e6, "creep_group_radius = 0.48e-3\n");
     s += "tensile_strength_sd = 3e6\ncohesion_sd = 1.5e6\nstrength_seed = 6\n";
-    s += "[contacts.creep]\nmodel = \"burgers\"\nkelvin_modulus = 0.1e9\nkelvin_viscosity = 2.16e11\n"
-         "maxwell_modulus = 0.1e9\nmaxwell_viscosity = 2.16e12\nfriction = 0.5\n";
+    s += test::table7_creep_table();
     s += "[protocol]\nkind = \"creep\"\nstresses = [7e6]\nduration = 86400.0\nsolver = \"implicit\"\n" + tolerances +
          "[output]\nvtk = false\n";
     return s;
-}
-
-Specimen tiny_specimen() {
-    GenesisDef g;
-    g.width = 0.01;
-    g.height = 0.02;
-    g.effective_modulus = 1.45e9;
-    g.stiffness_ratio = 1.5;
-    g.seed = 5;
-    return make_specimen(g, 1);
 }
 
 struct Failures {
@@ -104,7 +92,7 @@ double compare(const Failures& run, const Failures& ref, const char* label) {
 }
 
 TEST(CreepImplicitFailureTiming, BondsBreakAtTheReferenceTimesInTheReferenceOrder) {
-    const Specimen sp = tiny_specimen();
+    const Specimen sp = test::tiny_rock_specimen();
     const Failures ref = run("rate_tolerance = 0.00625\nevent_time_tolerance = 1e-9\n", sp, "reference");
     // The scenario is what the test needs: a few bonds (3-10) break by creep, spread over the stage.
     std::size_t creep_failures = 0;

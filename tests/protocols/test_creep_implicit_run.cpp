@@ -14,30 +14,17 @@
 #include "protocols/creep.hpp"
 #include "rock_scenario.hpp"
 #include "scratch_dir.hpp"
-#include "specimen/genesis.hpp"
 
 namespace creepdem {
 namespace {
 
 std::string scenario(double viscosity_divisor, const std::string& protocol_extra = "") {
     std::string s = test::rock_scenario_head("creep_implicit_test", 11e6, "creep_group_radius = 0.48e-3\n");
-    s += "[contacts.creep]\nmodel = \"burgers\"\nkelvin_modulus = 0.1e9\nkelvin_viscosity = " +
-         std::to_string(2.16e11 / viscosity_divisor) + "\nmaxwell_modulus = 0.1e9\nmaxwell_viscosity = " +
-         std::to_string(2.16e12 / viscosity_divisor) + "\nfriction = 0.5\n";
+    s += test::table7_creep_table(viscosity_divisor);
     // One stage of 2 h (0.9 Kelvin times): the attenuated part. Loose tolerances keep it short.
     s += "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
          "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n" + protocol_extra + "[output]\nvtk = false\n";
     return s;
-}
-
-Specimen tiny_specimen() {
-    GenesisDef g;
-    g.width = 0.01;
-    g.height = 0.02;
-    g.effective_modulus = 1.45e9;
-    g.stiffness_ratio = 1.5;
-    g.seed = 5;
-    return make_specimen(g, 1);
 }
 
 struct RunOutput {
@@ -56,7 +43,7 @@ RunOutput run(const std::string& text, const Specimen& sp, const std::string& ta
 }
 
 TEST(CreepImplicitRun, CreepsInPhysicalTimeLogsItsStepsAndIsThreadIndependent) {
-    const Specimen sp = tiny_specimen();
+    const Specimen sp = test::tiny_rock_specimen();
     const RunOutput one = run(scenario(1.0), sp, "implicit_t1", 1);
     const auto& r = one.summary["results"];
     ASSERT_EQ(r["solver"], "implicit");
@@ -79,7 +66,7 @@ TEST(CreepImplicitRun, CreepsInPhysicalTimeLogsItsStepsAndIsThreadIndependent) {
 }
 
 TEST(CreepImplicitRun, RefusesAProblemThatIsNotQuasiStaticAndATimeScale) {
-    const Specimen sp = tiny_specimen();
+    const Specimen sp = test::tiny_rock_specimen();
     // Viscosities / 1e8: the Kelvin time falls to ~2e-5 s, a few wave transit times.
     const Scenario sc = parse_scenario(scenario(1e8), "fast.toml");
     const test::ScratchDir scratch("protocols");

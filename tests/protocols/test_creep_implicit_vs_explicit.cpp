@@ -33,7 +33,6 @@
 #include "protocols/creep.hpp"
 #include "rock_scenario.hpp"
 #include "scratch_dir.hpp"
-#include "specimen/genesis.hpp"
 
 namespace creepdem {
 namespace {
@@ -46,21 +45,10 @@ constexpr double kStage = 5.0 * kTauMin; // [s]
 std::string scenario(const std::string& protocol, int history_every = 10) {
     // Cohesion 1 GPa: no bond breaks (the tensile strength, 30 MPa, is never reached at 4 MPa).
     std::string s = test::rock_scenario_head("creep_t3", 1e9, "creep_group_radius = 0.48e-3\n");
-    s += "[contacts.creep]\nmodel = \"burgers\"\nkelvin_modulus = 0.1e9\nkelvin_viscosity = 2.16e11\n"
-         "maxwell_modulus = 0.1e9\nmaxwell_viscosity = 2.16e12\nfriction = 0.5\n";
+    s += test::table7_creep_table();
     s += "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = " + std::to_string(kStage) + "\n" + protocol +
          "[output]\nvtk = false\nhistory_every = " + std::to_string(history_every) + "\n";
     return s;
-}
-
-Specimen tiny_specimen() {
-    GenesisDef g;
-    g.width = 0.01;
-    g.height = 0.02;
-    g.effective_modulus = 1.45e9;
-    g.stiffness_ratio = 1.5;
-    g.seed = 5;
-    return make_specimen(g, 1);
 }
 
 // One run's stage: time since the stage start [s], axial strain, stress error; and its summary.
@@ -100,7 +88,7 @@ double strain_at(const StageCurve& c, double x) {
 }
 
 TEST(CreepImplicitVsExplicit, CreepCurveEqualsTheExplicitSchemeExtrapolatedToFullSeparation) {
-    const Specimen sp = tiny_specimen();
+    const Specimen sp = test::tiny_rock_specimen();
     // The implicit run at its default tolerances.
     const StageCurve im = run(scenario("solver = \"implicit\"\n"), sp, "implicit");
     const double tau_min = im.results["shortest_viscous_time_s"].get<double>();

@@ -16,23 +16,13 @@
 #include "protocols/creep.hpp"
 #include "rock_scenario.hpp"
 #include "scratch_dir.hpp"
-#include "specimen/genesis.hpp"
 
 namespace creepdem {
 namespace {
 
 std::string scenario(bool with_burgers, const std::string& stresses) {
     std::string s = test::rock_scenario_head("creep_test", 11e6, with_burgers ? "creep_group_radius = 0.48e-3\n" : "");
-    if (with_burgers) {
-        s += R"([contacts.creep]
-model = "burgers"
-kelvin_modulus = 0.1e9
-kelvin_viscosity = 2.16e11
-maxwell_modulus = 0.1e9
-maxwell_viscosity = 2.16e12
-friction = 0.5
-)";
-    }
+    if (with_burgers) s += test::table7_creep_table();
     s += "[protocol]\nkind = \"creep\"\nstresses = " + stresses +
          "\nduration = 86400.0\ntime_scale = 8.64e6\nrate_window = 5\n[output]\nhistory_every = 200\nvtk = false\n";
     return s;
@@ -49,18 +39,8 @@ nlohmann::json run(const std::string& text, const Specimen& sp, const std::strin
     return summary;
 }
 
-Specimen tiny_specimen() {
-    GenesisDef g;
-    g.width = 0.01;
-    g.height = 0.02;
-    g.effective_modulus = 1.45e9;
-    g.stiffness_ratio = 1.5;
-    g.seed = 5;
-    return make_specimen(g, 1);
-}
-
 TEST(CreepRun, BondOnlySpecimenDoesNotCreepAndTheBbmSpecimenCreepsAttenuating) {
-    const Specimen sp = tiny_specimen();
+    const Specimen sp = test::tiny_rock_specimen();
     CsvTable h;
     const auto pbm = run(scenario(false, "[4e6]"), sp, "pbm", &h)["results"]["stages"][0];
     const auto bbm = run(scenario(true, "[4e6]"), sp, "bbm")["results"];
@@ -94,7 +74,7 @@ TEST(CreepRun, BondOnlySpecimenDoesNotCreepAndTheBbmSpecimenCreepsAttenuating) {
 }
 
 TEST(CreepRun, CracksFormLateAndCreepFailureIsDetected) {
-    const Specimen sp = tiny_specimen();
+    const Specimen sp = test::tiny_rock_specimen();
     const auto r = run(scenario(true, "[2e6, 6e6, 10e6, 14e6, 18e6, 22e6]"), sp, "stages")["results"];
     ASSERT_TRUE(r["failed"].get<bool>()) << r.dump(2);
     const int failure_stage = r["failure"]["stage"].get<int>();

@@ -26,15 +26,7 @@ namespace {
 constexpr double kSkin = 0.05e-3;  // m: search skin set in the scenario, so the brute force knows it
 
 const Specimen& small_specimen() {  // ~400 grains, 10 mm x 20 mm
-    static const Specimen sp = [] {
-        GenesisDef g;
-        g.width = 0.01;
-        g.height = 0.02;
-        g.effective_modulus = 1.45e9;
-        g.stiffness_ratio = 1.5;
-        g.seed = 5;
-        return make_specimen(g, 1);
-    }();
+    static const Specimen sp = test::tiny_rock_specimen();
     return sp;
 }
 
