@@ -1,5 +1,11 @@
 target_sources(creepdem_protocols PRIVATE
   settle.cpp
+  stages/lab_test.cpp
+  stages/relax.cpp
+  stages/strain_ramp.cpp
+  stages/stress_hold.cpp
+  stages/strain_hold.cpp
+  stages/unload.cpp
   uniaxial.cpp
   creep_stages.cpp
   rock_setup.cpp

@@ -22,6 +22,8 @@
 #include "protocols/creep_report.hpp"
 #include "protocols/implicit_creep.hpp"
 #include "protocols/rock_setup.hpp"
+#include "protocols/stages/lab_test.hpp"
+#include "protocols/stages/relax.hpp"
 #include "record/world_pictures.hpp"
 
 namespace creepdem {
@@ -60,7 +62,8 @@ public:
           options_(options),
           rock_(make_rock_world(sc, sp, 1.0)),
           world_(rock_.world),
-          rec_(sc, world_, options, CreepHistory::columns({"step_h", "rejected_steps", "relaxation_cycles"})) {
+          test_(rock_, sc, options, CreepHistory::columns({"step_h", "rejected_steps", "relaxation_cycles"}),
+                {sc.output.history_every, 0, 1.0}) {
         CREEPDEM_ASSERT(p_.time_scale == 1.0);  // the scenario reader refuses time_scale with the implicit solver
         for (const auto& s : p_.stages) total_duration_ += s.duration;
     }
@@ -70,7 +73,7 @@ public:
             set_up();
             for (std::size_t si = 0; si < p_.stages.size() && outcome_.running(); ++si) run_stage(si);
         } catch (const SimulationError& e) {
-            rec_.finish(world_, "failed", {{"protocol", "creep"}, {"solver", "implicit"}}, e.what());
+            test_.recorder().finish(world_, "failed", {{"protocol", "creep"}, {"solver", "implicit"}}, e.what());
             throw;
         }
         report();
@@ -80,18 +83,21 @@ public:
 private:
     // One history row (creep_report.hpp); returns the gauge readings it recorded.
     RockGauges sample() {
-        return CreepHistory::sample(rec_, rock_, {t_, stage_number_, target_},
-                                    {h_used_, static_cast<double>(rejected_total_), static_cast<double>(cycles_step_)});
+        test_.hold_clock(t_);
+        test_.set_value("step_h", h_used_);
+        test_.set_value("rejected_steps", static_cast<double>(rejected_total_));
+        test_.set_value("relaxation_cycles", static_cast<double>(cycles_step_));
+        return test_.sample();
     }
 
-    void fail(CreepFailureKind kind, std::string reason) { outcome_.fail({kind, std::move(reason), stage_number_, t_}); }
+    void fail(CreepFailureKind kind, std::string reason) { outcome_.fail({kind, std::move(reason), test_.stage_number(), t_}); }
     void fail(const Trouble& trouble) { fail(trouble.kind, trouble.reason); }
 
     // Relaxation, the quasi-static check and the solver settings.
     void set_up() {
         sample();
-        rec_.snapshot(world_);
-        relax_steps_ = relax_rock(rock_, p_.relax_ratio, p_.relax_max_steps);
+        test_.snapshot();
+        relax_steps_ = relax(test_, {p_.relax_ratio, p_.relax_max_steps}).steps;
         world_.set_time(0.0);
         ref_x_ = world_.particles().x;
         ref_y_ = world_.particles().y;
@@ -228,7 +234,7 @@ private:
             trial = 1.0;
             ++st.load_events;
             if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
-            rec_.progress(std::min(1.0, t_ / total_duration_),
+            test_.progress(std::min(1.0, t_ / total_duration_),
                           fmt::format("stage {} load ramp at {:.4g} MPa of {:.3g}, cracks {}, cycles {}", st.record.index,
                                       (st.from_stress + done * st.increment) / 1e6, target_ / 1e6,
                                       world_.crack_counts().total(), total_cycles_));
@@ -338,7 +344,7 @@ private:
             if (outcome_.running() && g.axial_strain >= p_.failure_strain) {
                 fail(CreepFailureKind::FailureStrain, fmt::format("axial strain reached failure_strain = {:g}", p_.failure_strain));
             }
-            rec_.progress(std::min(1.0, t_ / total_duration_),
+            test_.progress(std::min(1.0, t_ / total_duration_),
                           fmt::format("stage {} ({:.3g} MPa) {:.4g} h, h = {:.3g} s, strain {:.4g}%, cracks {}, cycles {}",
                                       st.record.index, target_ / 1e6, t_ / 3600.0, h_used_, 100 * g.axial_strain,
                                       world_.crack_counts().total(), total_cycles_));
@@ -346,7 +352,7 @@ private:
     }
 
     void run_stage(std::size_t si) {
-        const HistoryTable& hist = rec_.history();
+        const HistoryTable& hist = test_.history();
         ImplicitStage st;
         st.record.index = si + 1;
         st.record.stress = p_.stages[si].stress;
@@ -354,7 +360,7 @@ private:
         st.record.start_time = t_;
         st.record.first_row = hist.num_rows() - 1;
         st.record.cracks_before = world_.crack_counts().total();
-        stage_number_ = static_cast<int>(si + 1);
+        test_.begin_load_stage(st.record.stress);
         target_ = st.record.stress;
         st.platen = FirePlaten{rock_.top, -target_ * rock_.area};
         st.platen.collapse_y = collapse_y_;
@@ -382,13 +388,13 @@ private:
         st.record.last_row = hist.num_rows() - 1;
         st.record.cracks_after = world_.crack_counts().total();
         stages_.push_back(st);
-        rec_.snapshot(world_);
+        test_.snapshot();
         write_stage_pictures(world_, options_, sc_.name, st.record, !outcome_.running(), t_, PictureReference{ref_x_, ref_y_});
     }
 
     // Per-stage analysis, the cost figures, summary.json, the plot and the closing lines.
     void report() {
-        const HistoryTable& hist = rec_.history();
+        const HistoryTable& hist = test_.history();
         nlohmann::json stage_json = nlohmann::json::array();
         std::vector<CreepStageRecord> records;
         for (const auto& st : stages_) {
@@ -432,7 +438,7 @@ private:
                                   {"cracks_tension", counts.tension},
                                   {"cracks_shear", counts.shear}};
         add_creep_outcome(results, outcome_);
-        rec_.finish(world_, "completed", results);
+        test_.recorder().finish(world_, "completed", results);
         write_creep_plot(hist, records, fmt::format("{}: multi-stage creep in physical time (implicit)", sc_.name), options_.dir);
 
         for (const auto& s : stage_json) {
@@ -456,10 +462,9 @@ private:
     const RecorderOptions& options_;
     RockWorld rock_;
     World& world_;
-    RunRecorder rec_;
+    LabTest test_;
     // Clock, load and the history's solver columns.
     double t_ = 0.0, target_ = 0.0, h_used_ = 0.0, total_duration_ = 0.0;
-    int stage_number_ = 0;
     std::uint64_t rejected_total_ = 0, cycles_step_ = 0, total_cycles_ = 0, relax_steps_ = 0;
     // Set-up: time scales, solver settings.
     double tau_min_ = 0.0, t_wave_ = 0.0, dt_explicit_ = 0.0, h_min_ = 0.0, collapse_y_ = 0.0;

@@ -14,21 +14,6 @@ std::vector<std::string> CreepHistory::columns(const std::vector<std::string>& s
     return c;
 }
 
-RockGauges CreepHistory::sample(RunRecorder& rec, const RockWorld& rock, const Clock& clock,
-                                std::initializer_list<double> solver_values) {
-    const RockGauges g = read_gauges(rock);
-    const auto cracks = rock.world.crack_counts();
-    const double target = clock.target_stress;
-    const double err = target > 0.0 ? (g.top_force / rock.area - target) / target : 0.0;
-    std::vector<double> row = {clock.physical_time, static_cast<double>(clock.stage), target, g.axial_strain,
-                               g.axial_stress, g.lateral_strain, err};
-    row.insert(row.end(), solver_values.begin(), solver_values.end());
-    row.insert(row.end(), {static_cast<double>(cracks.tension), static_cast<double>(cracks.shear),
-                           static_cast<double>(cracks.total())});
-    rec.sample(rock.world, row);
-    return g;
-}
-
 std::string_view stop_reason_text(CreepStop stop) {
     switch (stop) {
         case CreepStop::AllStagesDone: return "all stages done";

@@ -37,22 +37,10 @@ struct CreepStageRecord {
     bool held = false;           ///< the servo held the target within hold_tolerance (explicit solver)
 };
 
-/// The history of a creep test: the gauges both solvers record, named, with the solver's own columns
-/// (`solver_columns`) between stress_error and the crack counts.
-class CreepHistory {
-public:
-    /// What the test knows at a sample; the gauges come from the rock.
-    struct Clock {
-        double physical_time;  ///< [s]
-        int stage;             ///< 1-based; 0 before the first load
-        double target_stress;  ///< [Pa]; 0 before the first load
-    };
+/// The history columns of a creep test: the gauges both solvers record (stages/lab_test.hpp), with the
+/// solver's own columns (`solver_columns`, stage values) between stress_error and the crack counts.
+struct CreepHistory {
     static std::vector<std::string> columns(const std::vector<std::string>& solver_columns);
-    /// One history row: physical_time, stage, target_stress, axial_strain, axial_stress, lateral_strain,
-    /// stress_error (relative, of the top platen), the solver's values, cracks_tension, cracks_shear,
-    /// cracks. Returns the gauge readings it recorded.
-    static RockGauges sample(RunRecorder& rec, const RockWorld& rock, const Clock& clock,
-                             std::initializer_list<double> solver_values);
 };
 
 /// Why a creep test stopped early, when it did.

@@ -15,6 +15,8 @@
 #include "io/plot.hpp"
 #include "protocols/flaws.hpp"
 #include "protocols/rock_setup.hpp"
+#include "protocols/stages/relax.hpp"
+#include "protocols/stages/strain_ramp.hpp"
 #include "record/world_pictures.hpp"
 
 namespace creepdem {
@@ -126,6 +128,15 @@ void write_stress_strain_png(const HistoryTable& h, const std::string& title, co
     render_png(plot, file);
 }
 
+const char* ramp_stop_text(RampStop stop) {
+    switch (stop) {
+        case RampStop::PostPeak: return "post_peak";
+        case RampStop::MaxStrain: return "max_strain";
+        case RampStop::StepLimit: return "max_steps";
+    }
+    return "max_steps";
+}
+
 }  // namespace
 
 int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& options) {
@@ -133,86 +144,48 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     RockWorld rock = make_rock_world(sc, sp);
     World& world = rock.world;
     const std::size_t bonds = rock.bonds;
-    RunRecorder rec(sc, world, options,
-                    {"axial_strain", "axial_stress", "lateral_strain", "cracks_tension", "cracks_shear", "cracks",
-                     "platen_imbalance"});
-    std::span<Wall> walls = world.walls();  // stable: no wall is added from here on
-    const std::uint32_t bottom = rock.bottom, top = rock.top;
-    auto measure = [&](std::vector<double>& v) {
-        const RockGauges g = read_gauges(rock);
-        const double mean = 0.5 * (g.top_force + g.bottom_force);
-        const auto counts = world.crack_counts();
-        v = {g.axial_strain, g.axial_stress, g.lateral_strain, static_cast<double>(counts.tension),
-             static_cast<double>(counts.shear), static_cast<double>(counts.total()),
-             mean > 0.0 ? std::abs(g.top_force - g.bottom_force) / mean : 0.0};
-    };
-    std::vector<double> row;
-    const std::uint64_t every = sc.output.history_every;
-    const std::uint64_t snapshot_every = sc.output.snapshot_every;
-    std::string stop_reason;
+    LabTest test(rock, sc, options,
+                 {"axial_strain", "axial_stress", "lateral_strain", "cracks_tension", "cracks_shear", "cracks",
+                  "platen_imbalance"},
+                 {sc.output.history_every, sc.output.snapshot_every, 1.0});
+    RunRecorder& rec = test.recorder();
     std::vector<std::string> warnings;
-    double peak = 0.0, peak_strain = 0.0, worst_imbalance = 0.0;
-    std::uint64_t relax_steps = 0;
+    RelaxResult relaxed;
+    StrainRampResult ramp;
     std::optional<World> at_peak;
     CrackInitiationCopies initiation(bonds);
-    std::size_t cracks_at_running_peak = 0;
     const std::vector<PictureSegment> flaw_lines = flaw_picture_segments(sc.flaws);
     std::vector<double> ref_x, ref_y;
     try {
         // 1. Relax with the platens held: the locked-in genesis stress redistributes without side walls.
-        measure(row);
-        rec.sample(world, row);
-        rec.snapshot(world);
-        relax_steps = relax_rock(rock, p.relax_ratio, p.relax_max_steps);
+        test.sample();
+        test.snapshot();
+        relaxed = relax(test, {p.relax_ratio, p.relax_max_steps});
         ref_x = world.particles().x;
         ref_y = world.particles().y;
         if (options.pictures) {
             write_world_pictures(world, options.dir / "pictures", "initial", sc.name + ": initial", nullptr, flaw_lines);
         }
-        const std::uint64_t load_start = world.step_count();
-        measure(row);
-        rec.sample(world, row);
-
-        // 2. Load at constant strain rate.
-        const double v = p.strain_rate * rock.h0 / 2.0;
-        while (true) {
-            const std::uint64_t k = world.step_count() - load_start;
-            if (p.max_steps && k >= p.max_steps) { stop_reason = "max_steps"; break; }
-            const double ramp = p.ramp_steps ? std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(p.ramp_steps)) : 1.0;
-            walls[bottom].velocity = {0.0, v * ramp};
-            walls[top].velocity = {0.0, -v * ramp};
-            world.step();
-            if ((k + 1) % every == 0) {
-                measure(row);
-                rec.sample(world, row);
-                const double strain = row[0], stress = row[1];
-                if (stress > peak) {
-                    peak = stress;
-                    peak_strain = strain;
-                    cracks_at_running_peak = world.crack_counts().total();
-                    if (options.pictures) at_peak = world;  // pictures of the peak are drawn after the run
-                }
-                if (options.pictures) initiation.observe(world, stress, cracks_at_running_peak);
-                if (stress > 0.2 * peak && strain <= peak_strain) worst_imbalance = std::max(worst_imbalance, row[6]);
-                rec.progress(std::min(1.0, strain / p.max_strain),
-                             fmt::format("strain {:.3g}% stress {:.3g} MPa cracks {}", 100 * strain, stress / 1e6,
-                                         world.crack_counts().total()));
-                if (peak > 0.0 && strain > peak_strain && stress < p.stop_fraction * peak) { stop_reason = "post_peak"; break; }
-                if (strain >= p.max_strain) { stop_reason = "max_strain"; break; }
-            }
-            if (snapshot_every && (k + 1) % snapshot_every == 0) rec.snapshot(world);
-        }
+        test.sample();
+        // 2. Load at constant strain rate; the peak and the crack-initiation state are kept for pictures.
+        ramp = strain_ramp(test, {p.strain_rate, p.ramp_steps, p.max_strain, p.stop_fraction, p.max_steps},
+                           [&](const RampSample& s) {
+                               if (!options.pictures) return;
+                               if (s.new_peak) at_peak = s.world;  // pictures of the peak are drawn after the run
+                               initiation.observe(s.world, s.gauges.axial_stress, s.so_far.cracks_at_peak);
+                           });
     } catch (const SimulationError& e) {
         rec.finish(world, "failed", {{"protocol", "uniaxial"}}, e.what());
         throw;
     }
-    measure(row);
-    rec.sample(world, row);
-    rec.snapshot(world);
+    test.snapshot();
+    const std::string stop_reason = ramp_stop_text(ramp.stop);
+    const double worst_imbalance = ramp.max_imbalance_pre_peak;
+    const std::uint64_t relax_steps = relaxed.steps;
 
     const HistoryTable& h = rec.history();
-    // Analyse the loading part only (rows after the relaxation).
-    const std::size_t first = 2;
+    // Analyse the loading part only: the ramp's rows, after the relaxed state's row.
+    const std::size_t first = ramp.first_row + 1;
     auto tail = [&](const char* c) { return h.column(c).subspan(std::min(first, h.num_rows())); };
     const UniaxialResults r = analyse_uniaxial(tail("axial_strain"), tail("axial_stress"), tail("lateral_strain"), tail("cracks"));
     if (worst_imbalance > p.imbalance_warning) {

@@ -1,0 +1,112 @@
+#pragma once
+// A specimen in a load frame under test: the rock (rock_setup.hpp: the world, its two platens and the
+// gauges), the record of the run (history, snapshots, progress) and what one history row holds.
+//
+// A test is a sequence of stages acting on one LabTest (docs/dev/architecture.md "Protocols as
+// stages"): relax, strain ramp, stress hold, strain hold, unload (relax.hpp, strain_ramp.hpp,
+// stress_hold.hpp, strain_hold.hpp, unload.hpp). Each stage drives the platens, samples the history at
+// the test's cadence and returns a typed result with an enum stop reason. The uniaxial and the
+// multi-stage creep tests are compositions of them; a new test (a Brazilian disc, a load-unload
+// cycle) is another composition and needs no new stage.
+//
+// History columns are named. Gauges (gauge_names()) are read from the rock at each sample; any other
+// name is a stage value, which a stage sets (e.g. "strain_rate" by the stress hold) and which is 0
+// until one does.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "protocols/rock_setup.hpp"
+#include "record/run_recorder.hpp"
+
+namespace creepdem {
+
+/// Why a hold stage (stress_hold.hpp, strain_hold.hpp) ended.
+enum class HoldStop { Done, StepLimit, Failure };
+
+class LabTest {
+public:
+    struct Settings {
+        std::uint64_t history_every = 1000;  ///< steps between history rows within a stage (>= 1)
+        std::uint64_t snapshot_every = 0;    ///< steps between VTK snapshots within a ramp; 0 = none
+        /// Physical seconds per simulated second (the explicit creep test's k, docs/theory/time-scale.md).
+        double time_scale = 1.0;
+    };
+
+    /// What the last history row recorded, for stages that look back (strain rates).
+    struct LastSample {
+        std::uint64_t step = 0;
+        double physical_time = 0.0;  ///< [s]
+        RockGauges gauges{};
+        std::size_t cracks = 0;
+    };
+
+    /// `columns`: the test's history columns after the world's standard ones, by name.
+    LabTest(RockWorld& rock, const Scenario& scenario, RecorderOptions options, std::vector<std::string> columns,
+            Settings settings);
+
+    /// The gauges a history column can name: physical_time, stage, target_stress, axial_strain,
+    /// axial_stress, lateral_strain, stress_error (relative error of the top platen's stress against
+    /// the target), platen_imbalance (|F_top - F_bottom| / mean), cracks_tension, cracks_shear, cracks.
+    static const std::vector<std::string>& gauge_names();
+
+    /// One history row; returns the gauge readings it recorded.
+    RockGauges sample();
+    /// One history row unless the last one was taken at this step.
+    void sample_if_new();
+    void snapshot() { recorder_.snapshot(rock_.world); }
+    /// Progress of the running stage in [0, 1], mapped into the span set_progress_span gave it.
+    void progress(double stage_fraction, const std::string& text);
+    /// The part [first, first + width] of the whole test's progress that the next stages cover.
+    void set_progress_span(double first, double width) { progress_first_ = first; progress_width_ = width; }
+
+    /// Sets a stage value column (ignored when the history has no such column).
+    void set_value(std::string_view name, double value);
+    /// A load stage begins: the "stage" column counts it, "target_stress" shows its target [Pa].
+    void begin_load_stage(double target_stress);
+    [[nodiscard]] int stage_number() const { return stage_; }
+    [[nodiscard]] double target_stress() const { return target_; }
+
+    /// Physical time [s]: time_scale x the world's time, unless a solver in physical time holds it.
+    [[nodiscard]] double physical_time() const;
+    /// The physical-time creep solver keeps its own clock (the world's stands still in its solves).
+    void hold_clock(double physical_time);
+
+    [[nodiscard]] RockWorld& rock() { return rock_; }
+    [[nodiscard]] const RockWorld& rock() const { return rock_; }
+    [[nodiscard]] World& world() { return rock_.world; }
+    [[nodiscard]] RunRecorder& recorder() { return recorder_; }
+    [[nodiscard]] const HistoryTable& history() const { return recorder_.history(); }
+    /// Index of the last history row (0 when there is none).
+    [[nodiscard]] std::size_t last_row() const;
+    [[nodiscard]] const LastSample& last_sample() const { return last_; }
+    [[nodiscard]] const Settings& settings() const { return settings_; }
+    [[nodiscard]] const RecorderOptions& options() const { return options_; }
+
+private:
+    enum class Column { PhysicalTime, Stage, TargetStress, AxialStrain, AxialStress, LateralStrain, StressError,
+                        PlatenImbalance, CracksTension, CracksShear, Cracks, Value };
+    struct ColumnSource {
+        Column column;
+        std::size_t value = 0;  ///< index into values_ when column == Value
+    };
+
+    RockWorld& rock_;
+    RecorderOptions options_;
+    RunRecorder recorder_;
+    Settings settings_;
+    std::vector<ColumnSource> sources_;
+    std::vector<std::string> value_names_;
+    std::vector<double> values_;
+    std::vector<double> row_;
+    LastSample last_;
+    int stage_ = 0;
+    double target_ = 0.0;
+    bool clock_held_ = false;
+    double held_time_ = 0.0;
+    double progress_first_ = 0.0, progress_width_ = 1.0;
+};
+
+}  // namespace creepdem

@@ -1,0 +1,62 @@
+#include "protocols/stages/strain_ramp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace creepdem {
+
+StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampObserver& observer) {
+    RockWorld& rock = test.rock();
+    World& world = rock.world;
+    std::span<Wall> walls = world.walls();  // stable: no wall is added during a stage
+    const std::uint64_t every = test.settings().history_every;
+    const std::uint64_t snapshot_every = test.settings().snapshot_every;
+    StrainRampResult r;
+    r.first_row = test.last_row();
+    const std::uint64_t start = world.step_count();
+    const double v = stage.strain_rate * rock.h0 / 2.0;
+    while (true) {
+        const std::uint64_t k = world.step_count() - start;
+        if (stage.max_steps && k >= stage.max_steps) { r.stop = RampStop::StepLimit; break; }
+        const double ramp =
+            stage.ramp_steps ? std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(stage.ramp_steps)) : 1.0;
+        walls[rock.bottom].velocity = {0.0, v * ramp};
+        walls[rock.top].velocity = {0.0, -v * ramp};
+        world.step();
+        if ((k + 1) % every == 0) {
+            const RockGauges g = test.sample();
+            const double strain = g.axial_strain, stress = g.axial_stress;
+            const bool new_peak = stress > r.peak_stress;
+            if (new_peak) {
+                r.peak_stress = stress;
+                r.strain_at_peak = strain;
+                r.cracks_at_peak = world.crack_counts().total();
+            }
+            if (stress > 0.2 * r.peak_stress && strain <= r.strain_at_peak) {
+                const double mean = 0.5 * (g.top_force + g.bottom_force);
+                const double imbalance = mean > 0.0 ? std::abs(g.top_force - g.bottom_force) / mean : 0.0;
+                r.max_imbalance_pre_peak = std::max(r.max_imbalance_pre_peak, imbalance);
+            }
+            if (observer) observer({world, g, new_peak, r});
+            test.progress(std::min(1.0, strain / stage.max_strain),
+                          fmt::format("strain {:.3g}% stress {:.3g} MPa cracks {}", 100 * strain, stress / 1e6,
+                                      world.crack_counts().total()));
+            if (stage.stop_fraction > 0.0 && r.peak_stress > 0.0 && strain > r.strain_at_peak &&
+                stress < stage.stop_fraction * r.peak_stress) {
+                r.stop = RampStop::PostPeak;
+                break;
+            }
+            if (strain >= stage.max_strain) { r.stop = RampStop::MaxStrain; break; }
+        }
+        if (snapshot_every && (k + 1) % snapshot_every == 0) test.snapshot();
+    }
+    walls[rock.bottom].velocity = walls[rock.top].velocity = {0.0, 0.0};
+    r.steps = world.step_count() - start;
+    test.sample();
+    r.last_row = test.last_row();
+    return r;
+}
+
+}  // namespace creepdem
