@@ -10,6 +10,7 @@ option(CREEPDEM_TESTS    "Build the GoogleTest suite"                     ${PROJ
 option(CREEPDEM_BENCH    "Build the Google Benchmark target"              ${PROJECT_IS_TOP_LEVEL})
 option(CREEPDEM_SANITIZE "Build with AddressSanitizer + UBSan (Debug use)" OFF)
 option(CREEPDEM_WERROR   "Treat warnings as errors"                       OFF)
+option(CREEPDEM_PYTHON   "Build the Python package (pybind11)"            ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -28,6 +29,19 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
+if(CREEPDEM_PYTHON)
+  # The floors are linked into the Python module too: position-independent code. No semantic
+  # interposition keeps the optimiser free to inline across functions as in a non-PIC build.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  # Debian's interpreter: numpy, pytest and matplotlib come from its packages (scripts/setup.sh).
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+endif()
+
 include(cmake/floors.cmake)
 add_subdirectory(src)
 
@@ -37,6 +51,10 @@ target_link_libraries(creepdem PRIVATE creepdem_lib CLI11::CLI11)
 target_compile_definitions(creepdem PRIVATE CREEPDEM_VERSION="${PROJECT_VERSION}")
 creepdem_set_warnings(creepdem)
 creepdem_set_sanitizers(creepdem)
+
+if(CREEPDEM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(CREEPDEM_TESTS)
   enable_testing()

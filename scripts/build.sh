@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Configures and builds creepdem. Usage: scripts/build.sh [release|asan]  (default release)
-# release: everything; asan: the unit tests under AddressSanitizer + UBSan.
+# release: everything (the CLI, the Python package, tests, benchmarks); asan: the unit tests under
+# AddressSanitizer + UBSan.
 # Build trees: build/release, build/asan.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -8,7 +9,7 @@ kind=${1:-release}
 jobs=$(nproc 2>/dev/null || echo 2)
 case "$kind" in
   release) cmake -S . -B build/release -DCMAKE_BUILD_TYPE=Release >/dev/null ;;
-  asan)    cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCREEPDEM_SANITIZE=ON -DCREEPDEM_BENCH=OFF >/dev/null ;;
+  asan)    cmake -S . -B build/asan -DCMAKE_BUILD_TYPE=Debug -DCREEPDEM_SANITIZE=ON -DCREEPDEM_BENCH=OFF -DCREEPDEM_PYTHON=OFF >/dev/null ;;
   *) echo "build.sh: unknown build kind '$kind' (expected release or asan)" >&2; exit 2 ;;
 esac
 # The sanitizer build is for the unit tests (scripts/test.sh runs `ctest -L unit` there): it builds

@@ -1,7 +1,7 @@
 include(GoogleTest)
 
 # One test executable per area. Labels: unit (fast, run under sanitizers in CI), physics (closed-form
-# comparisons of whole simulations), cli (runs the creepdem binary), slow.
+# comparisons of whole simulations), cli (runs the creepdem binary), python (pytest on the package), slow.
 function(creepdem_test_settings name)
   target_link_libraries(${name} PRIVATE creepdem_lib GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
@@ -40,6 +40,9 @@ add_subdirectory(protocols)
 add_subdirectory(analysis)
 add_subdirectory(compile_checks)
 add_subdirectory(regression)
+if(CREEPDEM_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # The unit tests alone: the sanitizer build (scripts/build.sh asan) builds only these.
 get_property(unit_targets GLOBAL PROPERTY CREEPDEM_UNIT_TEST_TARGETS)

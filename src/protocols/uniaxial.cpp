@@ -139,6 +139,54 @@ const char* ramp_stop_text(RampStop stop) {
 
 }  // namespace
 
+UniaxialReport report_uniaxial(LabTest& test, const Scenario& sc, const RelaxResult& relaxed, const StrainRampResult& ramp,
+                               double strain_rate, double imbalance_warning) {
+    const HistoryTable& h = test.history();
+    const World& world = test.world();
+    const RockWorld& rock = test.rock();
+    UniaxialReport report;
+    std::vector<std::string>& warnings = report.warnings;
+    // Analyse the loading part only: the ramp's rows, after the relaxed state's row.
+    const std::size_t first = ramp.first_row + 1;
+    auto tail = [&](const char* c) { return h.column(c).subspan(std::min(first, h.num_rows())); };
+    const UniaxialResults r = report.analysis = analyse_uniaxial(tail("axial_strain"), tail("axial_stress"), tail("lateral_strain"), tail("cracks"));
+    const double worst_imbalance = ramp.max_imbalance_pre_peak;
+    if (worst_imbalance > imbalance_warning) {
+        warnings.push_back(fmt::format(
+            "the platen forces differed by up to {:.0f}% before the peak: the loading is too fast to be "
+            "quasi-static; lower [protocol] strain_rate", 100 * worst_imbalance));
+    }
+    const auto counts = world.crack_counts();
+    nlohmann::json& results = report.results;
+    results = {
+        {"protocol", "uniaxial"},
+        {"stop_reason", ramp_stop_text(ramp.stop)},
+        {"bonds_installed", rock.bonds},
+        {"creep_contacts", rock.creep_contacts},
+        {"relaxation_steps", relaxed.steps},
+        {"ucs_Pa", r.ucs},
+        {"strain_at_peak", r.strain_at_peak},
+        {"young_modulus_Pa", r.young_modulus},
+        {"young_modulus_method", "secant at 50% of the peak stress (E50), axial strain from the platen gap"},
+        {"poisson_ratio", r.poisson_ratio},
+        {"poisson_ratio_method", "-lateral/axial strain at 50% of the peak; lateral strain from the mean x of the grains within 2 R_max of each side"},
+        {"crack_initiation_stress_Pa", r.crack_initiation_stress},
+        {"crack_initiation_method", "stress when the crack count first exceeds 1% of the count at peak (at least 1)"},
+        {"flaws", sc.flaws.size()},
+        {"flaw_removed_grains", rock.flaw_removed_grains},
+        {"flaw_joint_contacts", rock.flaw_joint_contacts},
+        {"cracks_at_peak", r.cracks_at_peak},
+        {"cracks_tension", counts.tension},
+        {"cracks_shear", counts.shear},
+        {"strain_rate_per_s", strain_rate},
+        {"max_platen_imbalance_pre_peak", worst_imbalance},
+        {"warnings", warnings}};
+    // Clusters, orientations, wing cracks at the flaw tips (docs/crack-pattern.md); rows from `first` on.
+    results["crack_pattern"] =
+        analysis::analyse_run_cracks(world, sc.flaws, h, first, true, test.options().dir, sc.name + ": crack orientations");
+    return report;
+}
+
 int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& options) {
     const auto& p = std::get<UniaxialProtocolDef>(sc.protocol);
     RockWorld rock = make_rock_world(sc, sp);
@@ -149,7 +197,6 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
                   "platen_imbalance"},
                  {sc.output.history_every, sc.output.snapshot_every, 1.0});
     RunRecorder& rec = test.recorder();
-    std::vector<std::string> warnings;
     RelaxResult relaxed;
     StrainRampResult ramp;
     std::optional<World> at_peak;
@@ -180,46 +227,12 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     }
     test.snapshot();
     const std::string stop_reason = ramp_stop_text(ramp.stop);
-    const double worst_imbalance = ramp.max_imbalance_pre_peak;
-    const std::uint64_t relax_steps = relaxed.steps;
 
+    const UniaxialReport report = report_uniaxial(test, sc, relaxed, ramp, p.strain_rate, p.imbalance_warning);
+    const UniaxialResults& r = report.analysis;
+    const std::vector<std::string>& warnings = report.warnings;
     const HistoryTable& h = rec.history();
-    // Analyse the loading part only: the ramp's rows, after the relaxed state's row.
-    const std::size_t first = ramp.first_row + 1;
-    auto tail = [&](const char* c) { return h.column(c).subspan(std::min(first, h.num_rows())); };
-    const UniaxialResults r = analyse_uniaxial(tail("axial_strain"), tail("axial_stress"), tail("lateral_strain"), tail("cracks"));
-    if (worst_imbalance > p.imbalance_warning) {
-        warnings.push_back(fmt::format(
-            "the platen forces differed by up to {:.0f}% before the peak: the loading is too fast to be "
-            "quasi-static; lower [protocol] strain_rate", 100 * worst_imbalance));
-    }
     const auto counts = world.crack_counts();
-    nlohmann::json results = {
-        {"protocol", "uniaxial"},
-        {"stop_reason", stop_reason},
-        {"bonds_installed", bonds},
-        {"creep_contacts", rock.creep_contacts},
-        {"relaxation_steps", relax_steps},
-        {"ucs_Pa", r.ucs},
-        {"strain_at_peak", r.strain_at_peak},
-        {"young_modulus_Pa", r.young_modulus},
-        {"young_modulus_method", "secant at 50% of the peak stress (E50), axial strain from the platen gap"},
-        {"poisson_ratio", r.poisson_ratio},
-        {"poisson_ratio_method", "-lateral/axial strain at 50% of the peak; lateral strain from the mean x of the grains within 2 R_max of each side"},
-        {"crack_initiation_stress_Pa", r.crack_initiation_stress},
-        {"crack_initiation_method", "stress when the crack count first exceeds 1% of the count at peak (at least 1)"},
-        {"flaws", sc.flaws.size()},
-        {"flaw_removed_grains", rock.flaw_removed_grains},
-        {"flaw_joint_contacts", rock.flaw_joint_contacts},
-        {"cracks_at_peak", r.cracks_at_peak},
-        {"cracks_tension", counts.tension},
-        {"cracks_shear", counts.shear},
-        {"strain_rate_per_s", p.strain_rate},
-        {"max_platen_imbalance_pre_peak", worst_imbalance},
-        {"warnings", warnings}};
-    // Clusters, orientations, wing cracks at the flaw tips (docs/crack-pattern.md); rows from `first` on.
-    results["crack_pattern"] =
-        analysis::analyse_run_cracks(world, sc.flaws, h, first, true, options.dir, sc.name + ": crack orientations");
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     if (options.pictures) {
         const PictureReference ref{ref_x, ref_y};
@@ -239,7 +252,7 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
                              fmt::format("{}: final, {} tension / {} shear cracks", sc.name, counts.tension, counts.shear), &ref,
                              flaw_lines);
     }
-    rec.finish(world, "completed", results);
+    rec.finish(world, "completed", report.results);
 
     write_stress_strain_png(h, fmt::format("{}: uniaxial compression (UCS {:.3g} MPa, E50 {:.3g} GPa)", sc.name, r.ucs / 1e6,
                                            r.young_modulus / 1e9),

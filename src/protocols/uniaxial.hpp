@@ -16,12 +16,18 @@
 // Results: UCS, strain at peak, Young's modulus (secant at 50 % of the peak, E50), Poisson's ratio
 // (-lateral/axial strain at the same point), crack-initiation stress, crack totals, warnings.
 
+#include <nlohmann/json.hpp>
+
+#include "protocols/stages/relax.hpp"
+#include "protocols/stages/strain_ramp.hpp"
 #include "record/run_recorder.hpp"
 #include "scenario/scenario.hpp"
 #include "specimen/specimen.hpp"
 
 namespace creepdem {
 
+/// The test: relax (stages/relax.hpp), then a strain ramp to post-peak (stages/strain_ramp.hpp), then
+/// the report, the pictures (initial, crack initiation, peak, final) and stress_strain.png.
 int run_uniaxial(const Scenario& scenario, const Specimen& specimen, const RecorderOptions& options);
 
 /// E50 and friends from a stress-strain record (pure function, tested alone).
@@ -33,6 +39,17 @@ struct UniaxialResults {
     double crack_initiation_stress = 0.0;  ///< stress when the crack count first exceeds 1 % of the count at peak [Pa]
     std::size_t cracks_at_peak = 0;
 };
+/// summary.json's "results" of a uniaxial test composed of `relaxed` then `ramp` on `test` (the ramp's
+/// rows after the relaxed state's row are analysed), with the crack-pattern analysis (written to the
+/// test's directory) and the warnings.
+struct UniaxialReport {
+    nlohmann::json results;
+    UniaxialResults analysis;
+    std::vector<std::string> warnings;
+};
+UniaxialReport report_uniaxial(LabTest& test, const Scenario& scenario, const RelaxResult& relaxed,
+                               const StrainRampResult& ramp, double strain_rate, double imbalance_warning);
+
 UniaxialResults analyse_uniaxial(std::span<const double> axial_strain, std::span<const double> axial_stress,
                                  std::span<const double> lateral_strain, std::span<const double> cracks);
 

@@ -57,6 +57,7 @@ RockGauges LabTest::sample() {
     }
     recorder_.sample(rock_.world, row_);
     last_ = {rock_.world.step_count(), t, g, cracks.total()};
+    if (interrupt_check_) interrupt_check_();
     return g;
 }
 

@@ -14,6 +14,7 @@
 // until one does.
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -62,6 +63,10 @@ public:
     /// The part [first, first + width] of the whole test's progress that the next stages cover.
     void set_progress_span(double first, double width) { progress_first_ = first; progress_width_ = width; }
 
+    /// Called at every history sample, a step boundary: it may throw to stop the running stage there
+    /// (the Python API raises KeyboardInterrupt through it on Ctrl-C). The world stays consistent.
+    void set_interrupt_check(std::function<void()> check) { interrupt_check_ = std::move(check); }
+
     /// Sets a stage value column (ignored when the history has no such column).
     void set_value(std::string_view name, double value);
     /// A load stage begins: the "stage" column counts it, "target_stress" shows its target [Pa].
@@ -107,6 +112,7 @@ private:
     bool clock_held_ = false;
     double held_time_ = 0.0;
     double progress_first_ = 0.0, progress_width_ = 1.0;
+    std::function<void()> interrupt_check_;
 };
 
 }  // namespace creepdem

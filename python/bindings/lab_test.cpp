@@ -1,0 +1,235 @@
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "bindings.hpp"
+#include "core/error.hpp"
+#include "protocols/rock_setup.hpp"
+#include "protocols/stages/lab_test.hpp"
+#include "protocols/stages/relax.hpp"
+#include "protocols/stages/strain_hold.hpp"
+#include "protocols/stages/strain_ramp.hpp"
+#include "protocols/stages/stress_hold.hpp"
+#include "protocols/stages/unload.hpp"
+#include "protocols/uniaxial.hpp"
+
+namespace creepdem::python {
+
+namespace {
+
+// A LabTest with what it refers to: the scenario (the recorder keeps a reference) and the rock.
+class PyLabTest {
+public:
+    PyLabTest(const Scenario& sc, const Specimen& sp, std::optional<std::filesystem::path> out_dir,
+              std::vector<std::string> columns, double time_scale, std::optional<double> viscosity_divisor, bool progress,
+              bool pictures)
+        : scenario_(std::make_unique<Scenario>(sc)),
+          rock_(std::make_unique<RockWorld>(make_rock_world(*scenario_, sp, viscosity_divisor.value_or(time_scale)))),
+          options_{out_dir.value_or(sc.output.dir), sc.output.flush_seconds, sc.output.vtk, progress, pictures},
+          test_(std::make_unique<LabTest>(*rock_, *scenario_, options_, std::move(columns),
+                                          LabTest::Settings{sc.output.history_every, sc.output.snapshot_every, time_scale})) {
+        if (!(time_scale > 0.0)) throw InputError("LabTest: time_scale: expected a positive number");
+        test_->set_interrupt_check(check_python_signals);
+    }
+    LabTest& test() { return *test_; }
+    RockWorld& rock() { return *rock_; }
+    const RecorderOptions& options() const { return options_; }
+
+private:
+    std::unique_ptr<Scenario> scenario_;
+    std::unique_ptr<RockWorld> rock_;
+    RecorderOptions options_;
+    std::unique_ptr<LabTest> test_;
+};
+
+template <class F>
+auto released(F&& f) {
+    py::gil_scoped_release release;
+    return f();
+}
+
+py::dict history_columns(const HistoryTable& h) {
+    py::dict d;
+    for (std::size_t c = 0; c < h.num_columns(); ++c) {
+        const auto col = h.column(c);
+        py::array_t<double> a(static_cast<py::ssize_t>(col.size()));
+        std::copy(col.begin(), col.end(), a.mutable_data());
+        d[py::str(h.column_names()[c])] = a;
+    }
+    return d;
+}
+
+const std::vector<std::string> kDefaultColumns = {"physical_time", "stage", "target_stress", "axial_strain",
+                                                  "axial_stress", "lateral_strain", "stress_error", "strain_rate",
+                                                  "cracks_tension", "cracks_shear", "cracks"};
+
+}  // namespace
+
+void bind_lab_test(py::module_& m) {
+    py::enum_<RelaxStop>(m, "RelaxStop").value("EQUILIBRIUM", RelaxStop::Equilibrium).value("STEP_LIMIT", RelaxStop::StepLimit);
+    py::enum_<RampStop>(m, "RampStop")
+        .value("POST_PEAK", RampStop::PostPeak)
+        .value("MAX_STRAIN", RampStop::MaxStrain)
+        .value("STEP_LIMIT", RampStop::StepLimit);
+    py::enum_<HoldStop>(m, "HoldStop").value("DONE", HoldStop::Done).value("STEP_LIMIT", HoldStop::StepLimit).value("FAILURE", HoldStop::Failure);
+    py::enum_<UnloadStop>(m, "UnloadStop").value("UNLOADED", UnloadStop::Unloaded).value("STEP_LIMIT", UnloadStop::StepLimit);
+    py::enum_<CreepFailureKind>(m, "CreepFailureKind")
+        .value("FAILURE_STRAIN", CreepFailureKind::FailureStrain)
+        .value("ACCELERATED_CREEP", CreepFailureKind::AcceleratedCreep)
+        .value("SERVO_LOST", CreepFailureKind::ServoLost)
+        .value("CASCADE", CreepFailureKind::Cascade)
+        .value("NO_EQUILIBRIUM", CreepFailureKind::NoEquilibrium);
+
+    py::class_<RelaxResult>(m, "RelaxResult")
+        .def_readonly("stop", &RelaxResult::stop)
+        .def_readonly("steps", &RelaxResult::steps)
+        .def_readonly("unbalanced_ratio", &RelaxResult::unbalanced_ratio);
+    py::class_<StrainRampResult>(m, "StrainRampResult")
+        .def_readonly("stop", &StrainRampResult::stop)
+        .def_readonly("steps", &StrainRampResult::steps)
+        .def_readonly("peak_stress", &StrainRampResult::peak_stress, "[Pa]")
+        .def_readonly("strain_at_peak", &StrainRampResult::strain_at_peak)
+        .def_readonly("cracks_at_peak", &StrainRampResult::cracks_at_peak)
+        .def_readonly("max_imbalance_pre_peak", &StrainRampResult::max_imbalance_pre_peak)
+        .def_readonly("first_row", &StrainRampResult::first_row)
+        .def_readonly("last_row", &StrainRampResult::last_row);
+    py::class_<CreepFailure>(m, "CreepFailure")
+        .def_readonly("kind", &CreepFailure::kind)
+        .def_readonly("reason", &CreepFailure::reason)
+        .def_readonly("stage", &CreepFailure::stage)
+        .def_readonly("time", &CreepFailure::time, "physical time [s]");
+    py::class_<CreepStageRecord>(m, "CreepStageRecord")
+        .def_readonly("index", &CreepStageRecord::index)
+        .def_readonly("stress", &CreepStageRecord::stress, "[Pa]")
+        .def_readonly("duration", &CreepStageRecord::duration, "[s]")
+        .def_readonly("start_time", &CreepStageRecord::start_time, "[s]")
+        .def_readonly("first_row", &CreepStageRecord::first_row)
+        .def_readonly("held_row", &CreepStageRecord::held_row)
+        .def_readonly("last_row", &CreepStageRecord::last_row)
+        .def_readonly("cracks_before", &CreepStageRecord::cracks_before)
+        .def_readonly("cracks_after", &CreepStageRecord::cracks_after)
+        .def_readonly("held", &CreepStageRecord::held);
+    py::class_<StressHoldResult>(m, "StressHoldResult")
+        .def_readonly("stop", &StressHoldResult::stop)
+        .def_readonly("record", &StressHoldResult::record)
+        .def_readonly("failure", &StressHoldResult::failure);
+    py::class_<StrainHoldResult>(m, "StrainHoldResult")
+        .def_readonly("stop", &StrainHoldResult::stop)
+        .def_readonly("steps", &StrainHoldResult::steps)
+        .def_readonly("stress_at_start", &StrainHoldResult::stress_at_start, "[Pa]")
+        .def_readonly("stress_at_end", &StrainHoldResult::stress_at_end, "[Pa]")
+        .def_readonly("first_row", &StrainHoldResult::first_row)
+        .def_readonly("last_row", &StrainHoldResult::last_row);
+    py::class_<UnloadResult>(m, "UnloadResult")
+        .def_readonly("stop", &UnloadResult::stop)
+        .def_readonly("steps", &UnloadResult::steps)
+        .def_readonly("stress_at_end", &UnloadResult::stress_at_end, "[Pa]")
+        .def_readonly("strain_at_end", &UnloadResult::strain_at_end)
+        .def_readonly("first_row", &UnloadResult::first_row)
+        .def_readonly("last_row", &UnloadResult::last_row);
+
+    py::class_<PyLabTest>(m, "LabTest",
+                          "A specimen in a load frame: two platens on its box, the scenario's contact models and bonds\n"
+                          "(the Burger's Bonded Model when [contacts.creep] is given), its record in out_dir. A test is a\n"
+                          "sequence of stages: relax, strain_ramp, stress_hold, strain_hold, unload (docs/python.md).\n"
+                          "History columns by name: gauges (LabTest.gauge_names()) or stage values (e.g. strain_rate).")
+        .def(py::init<const Scenario&, const Specimen&, std::optional<std::filesystem::path>, std::vector<std::string>, double,
+                      std::optional<double>, bool, bool>(),
+             py::arg("scenario"), py::arg("specimen"), py::arg("out_dir") = py::none(), py::arg("columns") = kDefaultColumns,
+             py::arg("time_scale") = 1.0, py::arg("viscosity_divisor") = py::none(), py::arg("progress") = false,
+             py::arg("pictures") = false,
+             "time_scale: physical seconds per simulated second of the explicit stages (viscosities are divided by\n"
+             "viscosity_divisor, time_scale unless given).")
+        .def_static("gauge_names", &LabTest::gauge_names)
+        .def_property_readonly("world", [](PyLabTest& t) -> World& { return t.rock().world; }, py::return_value_policy::reference_internal)
+        .def_property_readonly("bonds", [](PyLabTest& t) { return t.rock().bonds; }, "parallel bonds installed")
+        .def_property_readonly("creep_contacts", [](PyLabTest& t) { return t.rock().creep_contacts; })
+        .def_property_readonly("area", [](PyLabTest& t) { return t.rock().area; }, "loaded section W0 t [m^2]")
+        .def_property_readonly("height", [](PyLabTest& t) { return t.rock().h0; }, "reference platen gap H0 [m]")
+        .def_property_readonly("top", [](PyLabTest& t) { return t.rock().top; }, "wall index of the top platen")
+        .def_property_readonly("bottom", [](PyLabTest& t) { return t.rock().bottom; }, "wall index of the bottom platen")
+        .def_property_readonly("physical_time", [](PyLabTest& t) { return t.test().physical_time(); }, "[s]")
+        .def("gauges", [](PyLabTest& t) {
+            const RockGauges g = read_gauges(t.rock());
+            return py::dict(py::arg("axial_strain") = g.axial_strain, py::arg("axial_stress") = g.axial_stress,
+                            py::arg("lateral_strain") = g.lateral_strain, py::arg("top_force") = g.top_force,
+                            py::arg("bottom_force") = g.bottom_force);
+        }, "The gauges now: strains (compression > 0), stress [Pa], platen forces [N] (> 0 in compression).")
+        .def("sample", [](PyLabTest& t) { t.test().sample(); }, "Adds one history row.")
+        .def("snapshot", [](PyLabTest& t) { t.test().snapshot(); }, "Writes one VTK snapshot (ParaView series in out_dir).")
+        .def_property_readonly("history", [](PyLabTest& t) { return history_columns(t.test().history()); },
+                               "The history so far: {column: numpy array} (pandas.DataFrame(test.history) reads it).")
+        .def(
+            "relax",
+            [](PyLabTest& t, double ratio, std::uint64_t max_steps) {
+                return released([&] { return relax(t.test(), {ratio, max_steps}); });
+            },
+            py::arg("unbalanced_ratio") = 1e-3, py::arg("max_steps") = 20000,
+            "Platens still until the unbalanced-force ratio is below unbalanced_ratio; the gauges then take the\n"
+            "relaxed state as their reference.")
+        .def(
+            "strain_ramp",
+            [](PyLabTest& t, double rate, std::uint64_t ramp_steps, double max_strain, double stop_fraction,
+               std::uint64_t max_steps) {
+                if (!(rate > 0.0)) throw InputError("strain_ramp: strain_rate: expected a positive rate [1/s]");
+                return released([&] { return strain_ramp(t.test(), {rate, ramp_steps, max_strain, stop_fraction, max_steps}); });
+            },
+            py::arg("strain_rate"), py::arg("ramp_steps") = 2000, py::arg("max_strain") = 0.05, py::arg("stop_fraction") = 0.7,
+            py::arg("max_steps") = 0,
+            "Platens approach at strain_rate [1/s] until the stress falls below stop_fraction x peak after the peak\n"
+            "(0: never), max_strain, or max_steps (0: no limit).")
+        .def(
+            "stress_hold",
+            [](PyLabTest& t, double stress, double duration, double servo_relaxation, double servo_max_velocity,
+               double hold_tolerance, double failure_strain, double failure_rate_factor, std::uint64_t rate_window) {
+                if (!(stress > 0.0)) throw InputError("stress_hold: stress: expected a positive stress [Pa]");
+                if (!(duration > 0.0)) throw InputError("stress_hold: duration: expected a positive duration [s]");
+                StressHold s{stress, duration, {servo_relaxation, servo_max_velocity}, hold_tolerance, failure_strain,
+                             failure_rate_factor, rate_window, 0};
+                return released([&] { return stress_hold(t.test(), s); });
+            },
+            py::arg("stress"), py::arg("duration"), py::arg("servo_relaxation") = 0.5, py::arg("servo_max_velocity") = 0.5,
+            py::arg("hold_tolerance") = 0.02, py::arg("failure_strain") = 0.05, py::arg("failure_rate_factor") = 10.0,
+            py::arg("rate_window") = 10,
+            "The top platen's servo holds stress [Pa] for duration [s] of physical time (explicit, time-scaled), with\n"
+            "creep failure detection; a load stage of the history's stage column.")
+        .def(
+            "strain_hold",
+            [](PyLabTest& t, double duration, std::uint64_t max_steps) {
+                return released([&] { return strain_hold(t.test(), {duration, max_steps}); });
+            },
+            py::arg("duration"), py::arg("max_steps") = 0, "Platens still for duration [s] of physical time (stress relaxation).")
+        .def(
+            "unload",
+            [](PyLabTest& t, double rate, double to_stress, std::uint64_t max_steps) {
+                if (!(rate > 0.0)) throw InputError("unload: strain_rate: expected a positive rate [1/s]");
+                return released([&] { return unload(t.test(), {rate, to_stress, max_steps}); });
+            },
+            py::arg("strain_rate"), py::arg("to_stress") = 0.0, py::arg("max_steps") = 0,
+            "Platens apart at strain_rate [1/s] until the axial stress is at or below to_stress [Pa].")
+        .def(
+            "finish",
+            [](PyLabTest& t, const std::string& status, const std::string& results_json) {
+                t.test().recorder().finish(t.rock().world, status, nlohmann::json::parse(results_json));
+            },
+            py::arg("status"), py::arg("results_json"),
+            "Writes history.csv, cracks.csv, the ParaView series and summary.json (results: a JSON object text).");
+
+    m.def(
+        "report_uniaxial",
+        [](PyLabTest& t, const Scenario& sc, const RelaxResult& relaxed, const StrainRampResult& ramp, double strain_rate,
+           double imbalance_warning) {
+            const UniaxialReport r = report_uniaxial(t.test(), sc, relaxed, ramp, strain_rate, imbalance_warning);
+            return py::module_::import("json").attr("loads")(r.results.dump());
+        },
+        py::arg("test"), py::arg("scenario"), py::arg("relaxed"), py::arg("ramp"), py::arg("strain_rate"),
+        py::arg("imbalance_warning") = 0.1,
+        "The results of a uniaxial test composed of relax then strain_ramp, as `creepdem run` writes them in\n"
+        "summary.json: UCS, E50, Poisson's ratio, crack initiation, crack totals and pattern, warnings.");
+}
+
+}  // namespace creepdem::python

@@ -1,0 +1,52 @@
+"""Ctrl-C during a long run stops it at a step boundary with KeyboardInterrupt, and the world stays
+usable: a child process runs a script, gets SIGINT, and reports what it saw."""
+
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+SCRIPT = textwrap.dedent("""
+    import sys
+    sys.path.insert(0, sys.argv[1])
+    import creepdem
+    sc = creepdem.scenario_from_dict({
+        "name": "interrupt",
+        "simulation": {"gravity": [0.0, -9.81], "threads": 1},
+        "box": {"width": 0.05, "height": 0.1},
+        "particles": {"generator": "random", "count": 300, "radius_min": 0.5e-3, "radius_max": 1e-3,
+                      "density": 2600.0, "region": [0.0, 0.0, 0.05, 0.1]},
+        "contacts": {"ball_ball": {"model": "linear", "effective_modulus": 1e7},
+                     "ball_wall": {"model": "linear", "effective_modulus": 1e7}},
+        "protocol": {"kind": "settle", "max_steps": 10},
+    })
+    world = creepdem.World(sc)
+    print("started", flush=True)
+    try:
+        world.run(10**12)
+        print("not interrupted", flush=True)
+    except KeyboardInterrupt:
+        n = world.step_count
+        world.run(5)
+        print(f"interrupted {n} {world.step_count - n}", flush=True)
+""")
+
+
+def test_sigint_stops_run_at_a_step_boundary_and_the_world_goes_on(tmp_path):
+    script = tmp_path / "long_run.py"
+    script.write_text(SCRIPT)
+    package = os.environ.get("CREEPDEM_PYTHON_PATH",
+                             str(pathlib.Path(__file__).resolve().parents[2] / "build" / "release" / "python"))
+    child = subprocess.Popen([sys.executable, str(script), package], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "started"
+    time.sleep(1.0)
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=60)
+    assert child.returncode == 0
+    words = out.split()
+    assert words[0] == "interrupted", out
+    assert int(words[1]) > 0
+    assert int(words[2]) == 5
