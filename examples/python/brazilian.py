@@ -10,7 +10,6 @@ Run:  python3 examples/python/brazilian.py        (after scripts/example.sh or s
 """
 
 import pathlib
-import tomllib
 
 import _package  # noqa: F401  (finds the build's creepdem)
 import matplotlib
@@ -24,17 +23,11 @@ import creepdem  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 OUT = ROOT / "out" / "python" / "brazilian"
 
-# The small specimen and contacts of examples/ucs_small.toml (20 mm x 40 mm, the specimen shared with it
-# through its cache), with the bonds' cohesion raised to their tensile strength (Potyondy & Cundall
-# 2004, c = sigma_c): with the paper's c = 11 MPa the grains under a platen fail in shear first and the
-# first peak is local crushing at the loading points, not the splitting that the test measures. The
-# platens get friction: a disc held between frictionless flat platens at two points slides out sideways.
-with open(ROOT / "examples" / "ucs_small.toml", "rb") as f:
-    table = tomllib.load(f)
-table["contacts"]["bond"]["cohesion"] = table["contacts"]["bond"]["tensile_strength"]
-table["contacts"]["ball_wall"]["friction"] = 0.5
-table["output"] = {"history_every": 200, "vtk": True}
-scenario = creepdem.scenario_from_dict(table, name="brazilian")
+# The scenario of `creepdem run examples/brazilian_small.toml` (the small specimen of ucs_small.toml,
+# bonds with cohesion = tensile strength, platens with friction: the file says why); this script
+# composes the same test itself.
+scenario = creepdem.read_scenario(str(ROOT / "examples" / "brazilian_small.toml"))
+p = scenario.protocol
 specimen = creepdem.obtain_specimen(scenario, progress=True)
 
 # Trim to a disc of diameter 20 mm: keep the grains wholly inside it.
@@ -48,9 +41,10 @@ print(f"disc: {len(specimen)} grains, D = {1e3 * diameter:.2f} mm")
 test = creepdem.LabTest(scenario, specimen, out_dir=OUT, progress=True,
                         columns=["axial_strain", "axial_stress", "cracks_tension", "cracks_shear", "cracks"])
 test.sample()
-test.relax()
+test.relax(p["relax_ratio"], p["relax_max_steps"])
 test.sample()
-ramp = test.strain_ramp(strain_rate=0.5, ramp_steps=2000, max_strain=0.05, stop_fraction=0.3)
+ramp = test.strain_ramp(strain_rate=p["strain_rate"], ramp_steps=p["ramp_steps"], max_strain=p["max_strain"],
+                        stop_fraction=p["stop_fraction"], max_steps=p["max_steps"])
 test.snapshot()
 
 peak_force = ramp.peak_stress * test.area  # the gauge's stress is the mean platen force over D t

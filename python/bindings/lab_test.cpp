@@ -9,7 +9,9 @@
 #include "bindings.hpp"
 #include "core/error.hpp"
 #include "protocols/rock_setup.hpp"
+#include "protocols/stages/consolidate.hpp"
 #include "protocols/stages/lab_test.hpp"
+#include "protocols/stages/physical_time_creep.hpp"
 #include "protocols/stages/relax.hpp"
 #include "protocols/stages/strain_hold.hpp"
 #include "protocols/stages/strain_ramp.hpp"
@@ -25,10 +27,10 @@ namespace {
 class PyLabTest {
 public:
     PyLabTest(const Scenario& sc, const Specimen& sp, std::optional<std::filesystem::path> out_dir,
-              std::vector<std::string> columns, double time_scale, std::optional<double> viscosity_divisor, bool progress,
-              bool pictures)
+              std::vector<std::string> columns, double time_scale, std::optional<double> viscosity_divisor, bool side_walls,
+              bool progress, bool pictures)
         : scenario_(std::make_unique<Scenario>(sc)),
-          rock_(std::make_unique<RockWorld>(make_rock_world(*scenario_, sp, viscosity_divisor.value_or(time_scale)))),
+          rock_(std::make_unique<RockWorld>(make_rock_world(*scenario_, sp, viscosity_divisor.value_or(time_scale), side_walls))),
           options_{out_dir.value_or(sc.output.dir), sc.output.flush_seconds, sc.output.vtk, progress, pictures},
           test_(std::make_unique<LabTest>(*rock_, *scenario_, options_, std::move(columns),
                                           LabTest::Settings{sc.output.history_every, sc.output.snapshot_every, time_scale})) {
@@ -76,6 +78,9 @@ void bind_lab_test(py::module_& m) {
         .value("MAX_STRAIN", RampStop::MaxStrain)
         .value("STEP_LIMIT", RampStop::StepLimit);
     py::enum_<HoldStop>(m, "HoldStop").value("DONE", HoldStop::Done).value("STEP_LIMIT", HoldStop::StepLimit).value("FAILURE", HoldStop::Failure);
+    py::enum_<ConsolidateStop>(m, "ConsolidateStop")
+        .value("CONSOLIDATED", ConsolidateStop::Consolidated)
+        .value("STEP_LIMIT", ConsolidateStop::StepLimit);
     py::enum_<UnloadStop>(m, "UnloadStop").value("UNLOADED", UnloadStop::Unloaded).value("STEP_LIMIT", UnloadStop::StepLimit);
     py::enum_<CreepFailureKind>(m, "CreepFailureKind")
         .value("FAILURE_STRAIN", CreepFailureKind::FailureStrain)
@@ -132,18 +137,54 @@ void bind_lab_test(py::module_& m) {
         .def_readonly("first_row", &UnloadResult::first_row)
         .def_readonly("last_row", &UnloadResult::last_row);
 
+    py::class_<ConsolidateResult>(m, "ConsolidateResult")
+        .def_readonly("stop", &ConsolidateResult::stop)
+        .def_readonly("steps", &ConsolidateResult::steps)
+        .def_readonly("axial_stress", &ConsolidateResult::axial_stress, "[Pa]")
+        .def_readonly("lateral_stress", &ConsolidateResult::lateral_stress, "[Pa]")
+        .def_readonly("first_row", &ConsolidateResult::first_row)
+        .def_readonly("last_row", &ConsolidateResult::last_row);
+    py::class_<PhysicalTimeHoldResult>(m, "PhysicalTimeHoldResult")
+        .def_readonly("stop", &PhysicalTimeHoldResult::stop)
+        .def_readonly("record", &PhysicalTimeHoldResult::record)
+        .def_readonly("failure", &PhysicalTimeHoldResult::failure)
+        .def_readonly("steps", &PhysicalTimeHoldResult::steps, "creep steps taken")
+        .def_readonly("rejected", &PhysicalTimeHoldResult::rejected)
+        .def_readonly("events", &PhysicalTimeHoldResult::events, "bond-failure events located in time")
+        .def_readonly("cycles", &PhysicalTimeHoldResult::cycles, "FIRE cycles of the creep steps")
+        .def_readonly("load_cycles", &PhysicalTimeHoldResult::load_cycles)
+        .def_readonly("cascade_cycles", &PhysicalTimeHoldResult::cascade_cycles);
+    py::class_<PhysicalTimeCreep>(m, "PhysicalTimeCreep",
+                                  "Creep in physical time on a LabTest (LabTest.physical_time_creep()): exact exponential\n"
+                                  "Burgers steps between FIRE equilibrium solves, bond failures located in time.")
+        .def(
+            "hold",
+            [](PhysicalTimeCreep& c, double stress, double duration) {
+                if (!(stress > 0.0)) throw InputError("hold: stress: expected a positive stress [Pa]");
+                if (!(duration > 0.0)) throw InputError("hold: duration: expected a positive duration [s]");
+                return released([&] { return c.hold(stress, duration); });
+            },
+            py::arg("stress"), py::arg("duration"),
+            "Holds the axial stress [Pa] for duration [s] of physical time: the load change from the previous hold's\n"
+            "stress (clock frozen), then creep steps; a load stage of the history's stage column.")
+        .def_property_readonly("time", &PhysicalTimeCreep::time, "physical time [s]")
+        .def_property_readonly("shortest_viscous_time", &PhysicalTimeCreep::shortest_viscous_time, "[s]")
+        .def_property_readonly("wave_transit_time", &PhysicalTimeCreep::wave_transit_time, "[s]")
+        .def_property_readonly("total_cycles", &PhysicalTimeCreep::total_cycles);
+
     py::class_<PyLabTest>(m, "LabTest",
                           "A specimen in a load frame: two platens on its box, the scenario's contact models and bonds\n"
                           "(the Burger's Bonded Model when [contacts.creep] is given), its record in out_dir. A test is a\n"
                           "sequence of stages: relax, strain_ramp, stress_hold, strain_hold, unload (docs/python.md).\n"
                           "History columns by name: gauges (LabTest.gauge_names()) or stage values (e.g. strain_rate).")
         .def(py::init<const Scenario&, const Specimen&, std::optional<std::filesystem::path>, std::vector<std::string>, double,
-                      std::optional<double>, bool, bool>(),
+                      std::optional<double>, bool, bool, bool>(),
              py::arg("scenario"), py::arg("specimen"), py::arg("out_dir") = py::none(), py::arg("columns") = kDefaultColumns,
-             py::arg("time_scale") = 1.0, py::arg("viscosity_divisor") = py::none(), py::arg("progress") = false,
-             py::arg("pictures") = false,
+             py::arg("time_scale") = 1.0, py::arg("viscosity_divisor") = py::none(), py::arg("side_walls") = false,
+             py::arg("progress") = false, py::arg("pictures") = false,
              "time_scale: physical seconds per simulated second of the explicit stages (viscosities are divided by\n"
-             "viscosity_divisor, time_scale unless given).")
+             "viscosity_divisor, time_scale unless given). side_walls: two servo-controlled side walls for a confining\n"
+             "stress (consolidate, set_confinement).")
         .def_static("gauge_names", &LabTest::gauge_names)
         .def_property_readonly("world", [](PyLabTest& t) -> World& { return t.rock().world; }, py::return_value_policy::reference_internal)
         .def_property_readonly("bonds", [](PyLabTest& t) { return t.rock().bonds; }, "parallel bonds installed")
@@ -211,6 +252,35 @@ void bind_lab_test(py::module_& m) {
             },
             py::arg("strain_rate"), py::arg("to_stress") = 0.0, py::arg("max_steps") = 0,
             "Platens apart at strain_rate [1/s] until the axial stress is at or below to_stress [Pa].")
+        .def(
+            "consolidate",
+            [](PyLabTest& t, double stress, double tolerance, double unbalanced_ratio, std::uint64_t max_steps) {
+                if (!(stress > 0.0)) throw InputError("consolidate: stress: expected a positive stress [Pa]");
+                return released([&] { return consolidate(t.test(), {stress, {0.5, 0.5}, tolerance, unbalanced_ratio, max_steps}); });
+            },
+            py::arg("stress"), py::arg("tolerance") = 0.02, py::arg("unbalanced_ratio") = 1e-3, py::arg("max_steps") = 200000,
+            "Isotropic consolidation to stress [Pa]: top platen and side walls under the servo (needs side_walls=True);\n"
+            "the confinement stays on for the stages that follow, the strains count from here.")
+        .def(
+            "set_confinement",
+            [](PyLabTest& t, double stress) { t.test().set_confinement({stress, {0.5, 0.5}}); }, py::arg("stress"),
+            "Holds a lateral stress [Pa] with the side walls' servo from the next step on (needs side_walls=True).")
+        .def_property_readonly("lateral_stress", [](PyLabTest& t) { return t.test().lateral_stress(); },
+                               "mean normal stress of the side walls [Pa]")
+        .def(
+            "physical_time_creep",
+            [](PyLabTest& t, double rate_tolerance, double equilibrium_tolerance, double event_time_tolerance,
+               double max_step_fraction, double min_step_factor, std::uint64_t max_relaxation_cycles,
+               std::uint64_t max_cascade_cycles, double failure_strain) {
+                const PhysicalTimeSettings s{rate_tolerance,  equilibrium_tolerance, event_time_tolerance, max_step_fraction,
+                                             min_step_factor, max_relaxation_cycles, max_cascade_cycles,   failure_strain};
+                return std::make_unique<PhysicalTimeCreep>(t.test(), s);
+            },
+            py::keep_alive<0, 1>(), py::arg("rate_tolerance") = 0.025, py::arg("equilibrium_tolerance") = 1e-6,
+            py::arg("event_time_tolerance") = 1e-6, py::arg("max_step_fraction") = 0.2, py::arg("min_step_factor") = 1e-4,
+            py::arg("max_relaxation_cycles") = 200000, py::arg("max_cascade_cycles") = 2000000, py::arg("failure_strain") = 0.05,
+            "The physical-time creep solver on this test (after relax): checks that the problem is quasi-static\n"
+            "(InputError otherwise); its hold(stress, duration) stages run in physical time with real viscosities.")
         .def(
             "finish",
             [](PyLabTest& t, const std::string& status, const std::string& results_json) {

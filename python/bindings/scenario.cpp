@@ -25,6 +25,7 @@ py::dict protocol_dict(const Scenario& s) {
         d["relax_ratio"] = p->relax_ratio;
         d["relax_max_steps"] = p->relax_max_steps;
         d["imbalance_warning"] = p->imbalance_warning;
+        d["confining_stress"] = p->confining_stress;
     } else if (const auto* c = std::get_if<CreepProtocolDef>(&s.protocol)) {
         d["kind"] = "creep";
         py::list stages;
@@ -41,6 +42,16 @@ py::dict protocol_dict(const Scenario& s) {
         d["max_steps"] = c->max_steps;
         d["relax_ratio"] = c->relax_ratio;
         d["relax_max_steps"] = c->relax_max_steps;
+        d["confining_stress"] = c->confining_stress;
+    } else if (const auto* b = std::get_if<BrazilianProtocolDef>(&s.protocol)) {
+        d["kind"] = "brazilian";
+        d["strain_rate"] = b->strain_rate;
+        d["stop_fraction"] = b->stop_fraction;
+        d["max_strain"] = b->max_strain;
+        d["max_steps"] = b->max_steps;
+        d["ramp_steps"] = b->ramp_steps;
+        d["relax_ratio"] = b->relax_ratio;
+        d["relax_max_steps"] = b->relax_max_steps;
     } else {
         const auto& settle = std::get<SettleProtocolDef>(s.protocol);
         d["kind"] = "settle";
@@ -87,6 +98,7 @@ void bind_scenario(py::module_& m) {
                 using P = std::decay_t<decltype(p)>;
                 if constexpr (std::is_same_v<P, SettleProtocolDef>) return "settle";
                 else if constexpr (std::is_same_v<P, UniaxialProtocolDef>) return "uniaxial";
+                else if constexpr (std::is_same_v<P, BrazilianProtocolDef>) return "brazilian";
                 else return "creep";
             }, s.protocol);
         }, "[protocol] kind")

@@ -15,37 +15,10 @@ namespace creepdem::python {
 namespace {
 
 // Keeps the grains where `keep` is true (a boolean numpy array, one entry per grain).
-void keep_grains(Specimen& s, py::array_t<bool, py::array::c_style | py::array::forcecast> keep) {
+void keep_where(Specimen& s, py::array_t<bool, py::array::c_style | py::array::forcecast> keep) {
     if (keep.ndim() != 1 || static_cast<std::size_t>(keep.shape(0)) != s.size())
         throw InputError("Specimen.keep: expected a boolean array of one entry per grain (" + std::to_string(s.size()) + ")");
-    const bool* k = keep.data();
-    std::size_t n = 0;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        if (!k[i]) continue;
-        s.id[n] = s.id[i];
-        s.x[n] = s.x[i];
-        s.y[n] = s.y[i];
-        s.radius[n] = s.radius[i];
-        s.density[n] = s.density[i];
-        s.group[n] = s.group[i];
-        ++n;
-    }
-    for (auto* v : {&s.x, &s.y, &s.radius, &s.density}) v->resize(n);
-    s.id.resize(n);
-    s.group.resize(n);
-}
-
-// The box becomes the grains' extent: platens placed on it touch the outermost grains.
-void fit_box(Specimen& s) {
-    if (s.size() == 0) throw InputError("Specimen.fit_box: the specimen has no grains");
-    s.x_min = s.y_min = std::numeric_limits<double>::infinity();
-    s.x_max = s.y_max = -std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        s.x_min = std::min(s.x_min, s.x[i] - s.radius[i]);
-        s.y_min = std::min(s.y_min, s.y[i] - s.radius[i]);
-        s.x_max = std::max(s.x_max, s.x[i] + s.radius[i]);
-        s.y_max = std::max(s.y_max, s.y[i] + s.radius[i]);
-    }
+    keep_grains(s, std::vector<bool>(keep.data(), keep.data() + keep.shape(0)));
 }
 
 }  // namespace
@@ -68,10 +41,11 @@ void bind_specimen(py::module_& m) {
         .def("__len__", &Specimen::size)
         .def_property_readonly("width", &Specimen::width, "[m]")
         .def_property_readonly("height", &Specimen::height, "[m]")
-        .def("keep", &keep_grains, py::arg("mask"),
+        .def("keep", &keep_where, py::arg("mask"),
              "Keeps the grains where mask is True and deletes the others (e.g. to trim a rectangle to a disc).\n"
              "Array views taken before are invalid afterwards: take them again.")
-        .def("fit_box", &fit_box, "Sets the box to the grains' extent (after keep()).")
+        .def("fit_box", &fit_box_to_grains, "Sets the box to the grains' extent (after keep()).")
+        .def("trimmed_to_disc", &trimmed_to_disc, "A copy trimmed to the largest disc centred in the box, box fitted (a Brazilian disc).")
         .def("save", &save_specimen, py::arg("path"), "Writes the specimen CSV and its JSON side file.")
         .def("copy", [](const Specimen& s) { return Specimen(s); });
     m.def("load_specimen", &load_specimen, py::arg("path"), "Reads a saved specimen CSV (with its JSON side file).");

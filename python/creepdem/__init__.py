@@ -6,12 +6,16 @@ SI units everywhere. Tutorial and reference: docs/python.md.
 """
 
 from ._creepdem import (  # noqa: F401  (the public names of the package)
+    ConsolidateResult,
+    ConsolidateStop,
     CreepFailure,
     CreepFailureKind,
     CreepStageRecord,
     HoldStop,
     InputError,
     LabTest,
+    PhysicalTimeCreep,
+    PhysicalTimeHoldResult,
     RampStop,
     RelaxResult,
     RelaxStop,

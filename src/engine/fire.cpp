@@ -95,6 +95,18 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         wall_stiffness = platen_stiffness();
         world.walls()[platen->wall].velocity = {0.0, 0.0};
     }
+    // Side walls (a confining stress): the platen's servo in x, each with its own contact stiffness.
+    const std::size_t sides = platen ? platen->side_walls.size() : 0;
+    std::vector<double> side_stiffness(sides), side_f(sides);
+    auto side_wall_stiffness = [&](std::size_t k) {
+        const double kw = world.wall_stiffness(platen->side_walls[k].wall, World::WallContacts::all);
+        return kw > 0.0 ? kw : wall_stiffness;
+    };
+    for (std::size_t k = 0; k < sides; ++k) {
+        CREEPDEM_ASSERT(platen->side_walls[k].wall < world.walls().size());
+        side_stiffness[k] = side_wall_stiffness(k);
+        world.walls()[platen->side_walls[k].wall].velocity = {0.0, 0.0};
+    }
     std::vector<double> vx0(n), vy0(n), w0(n);
     const double r_min = n ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
     double correction = 0.0;
@@ -105,7 +117,12 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
     auto platen_error = [&] {
         if (!platen) return 0.0;
         const double f = world.walls()[platen->wall].force.y + platen->applied_force_y;
-        return platen->applied_force_y != 0.0 ? std::abs(f / platen->applied_force_y) : std::abs(f);
+        double e = platen->applied_force_y != 0.0 ? std::abs(f / platen->applied_force_y) : std::abs(f);
+        for (const FireSideWall& side : platen->side_walls) {
+            const double fs = world.walls()[side.wall].force.x + side.applied_force_x;
+            e = std::max(e, side.applied_force_x != 0.0 ? std::abs(fs / side.applied_force_x) : std::abs(fs));
+        }
+        return e;
     };
 
     // An imposed move (the predictor, then the coarse axial corrections) is made inside one cycle:
@@ -184,6 +201,8 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             // the platen's slow mode kept P = F.v flipping sign and took 4-8x more cycles.
             const Wall& w = world.walls()[platen->wall];
             wall_f = w.force.y + platen->applied_force_y;
+            for (std::size_t k = 0; k < sides; ++k)
+                side_f[k] = world.walls()[platen->side_walls[k].wall].force.x + platen->side_walls[k].applied_force_x;
         }
         // Net force and moment of each grain from its velocity change (no damping: dv = dt F/m).
         const double inv_dt = 1.0 / dt;
@@ -244,6 +263,10 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         if (platen) {
             wall_v = servo_law_velocity(kPlatenRelaxation, 1.0, wall_f, wall_stiffness, dt);  // moves dt wall_v in the next cycle
             world.walls()[platen->wall].velocity = {0.0, wall_v};
+            for (std::size_t k = 0; k < sides; ++k) {
+                const double v = servo_law_velocity(kPlatenRelaxation, 1.0, side_f[k], side_stiffness[k], dt);
+                world.walls()[platen->side_walls[k].wall].velocity = {v, 0.0};
+            }
         }
         if (coarse && r.cycles % platen->coarse_interval == 0) {
             const double base = world.walls()[platen->base_wall].p0.y;
@@ -295,6 +318,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         }
         if (r.cycles % s.check_every == 0) {
             if (platen) wall_stiffness = platen_stiffness();
+            for (std::size_t k = 0; k < sides; ++k) side_stiffness[k] = side_wall_stiffness(k);
             const double mean_contact = mean_contact_force(world);
             const double mean_unbalanced = t.free > 0.0 ? t.unbalanced / t.free : 0.0;
             r.ratio = mean_contact > 0.0 ? mean_unbalanced / mean_contact : (mean_unbalanced > 0.0 ? 1.0 : 0.0);

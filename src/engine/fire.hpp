@@ -61,6 +61,13 @@ struct FireStart {
     double platen_dy = 0.0;              ///< [m]
 };
 
+/// A side wall held by a horizontal force inside the solve (a confining stress): equilibrium is
+/// wall.force.x + applied_force_x = 0, under the same servo as the platen.
+struct FireSideWall {
+    std::uint32_t wall = 0;
+    double applied_force_x = 0.0;  ///< [N], e.g. +sigma_3 H t for a left wall pressing towards +x
+};
+
 /// A wall held by a force inside the solve: equilibrium is wall.force.y + applied_force_y = 0.
 struct FirePlaten {
     std::uint32_t wall = 0;
@@ -75,13 +82,16 @@ struct FirePlaten {
     /// The solve stops (FireResult::collapsed) once the platen has moved below this height [m]: a
     /// specimen that collapses has no equilibrium to find.
     double collapse_y = -std::numeric_limits<double>::infinity();
+    /// Side walls held by forces too (a confined specimen); their relative force errors count in the
+    /// convergence test like the platen's.
+    std::vector<FireSideWall> side_walls = {};
 };
 
 struct FireResult {
     bool converged = false;
     std::uint64_t cycles = 0;
     double ratio = 0.0;          ///< unbalanced ratio (forces and moments) at the last check [-]
-    double platen_error = 0.0;   ///< |wall.force.y + applied| / |applied| at the end [-]
+    double platen_error = 0.0;   ///< |wall.force.y + applied| / |applied| at the end (the worst of the walls) [-]
     bool collapsed = false;      ///< stopped because the platen passed FirePlaten::collapse_y
 };
 

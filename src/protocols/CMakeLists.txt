@@ -6,7 +6,10 @@ target_sources(creepdem_protocols PRIVATE
   stages/stress_hold.cpp
   stages/strain_hold.cpp
   stages/unload.cpp
+  stages/consolidate.cpp
+  stages/physical_time_creep.cpp
   uniaxial.cpp
+  brazilian.cpp
   creep_stages.cpp
   rock_setup.cpp
   flaws.cpp

@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "protocols/creep_report.hpp"
 #include "protocols/rock_setup.hpp"
+#include "protocols/stages/consolidate.hpp"
 #include "protocols/stages/relax.hpp"
 #include "protocols/stages/stress_hold.hpp"
 #include "record/world_pictures.hpp"
@@ -30,7 +31,7 @@ public:
           p_(std::get<CreepProtocolDef>(sc.protocol)),
           options_(options),
           k_(p_.time_scale),
-          rock_(make_rock_world(sc, sp, k_)),
+          rock_(make_rock_world(sc, sp, k_, p_.confining_stress > 0.0)),
           world_(rock_.world),
           test_(rock_, sc, options, CreepHistory::columns({"strain_rate"}), {sc.output.history_every, 0, k_}) {}
 
@@ -42,6 +43,7 @@ public:
             ref_x_ = world_.particles().x;
             ref_y_ = world_.particles().y;
             if (options_.pictures) write_world_pictures(world_, options_.dir / "pictures", "initial", sc_.name + ": initial");
+            if (p_.confining_stress > 0.0) consolidation_steps_ = consolidate(test_, {p_.confining_stress}).steps;
             test_.sample();
             double total = 0.0, done = 0.0;
             for (const auto& s : p_.stages) total += s.duration;
@@ -95,6 +97,10 @@ private:
                                   {"stages", stage_json},
                                   {"cracks_tension", counts.tension},
                                   {"cracks_shear", counts.shear}};
+        if (p_.confining_stress > 0.0) {
+            results["confining_stress_Pa"] = p_.confining_stress;
+            results["consolidation_steps"] = consolidation_steps_;
+        }
         add_creep_outcome(results, outcome_);
         // Clusters, orientations, wing cracks (docs/crack-pattern.md); no uniaxial stages in a creep test.
         results["crack_pattern"] =
@@ -119,7 +125,7 @@ private:
     RockWorld rock_;
     World& world_;
     LabTest test_;
-    std::uint64_t relax_steps_ = 0;
+    std::uint64_t relax_steps_ = 0, consolidation_steps_ = 0;
     std::vector<double> ref_x_, ref_y_;
     std::vector<CreepStageRecord> stages_;
     CreepOutcome outcome_;

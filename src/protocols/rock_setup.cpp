@@ -20,7 +20,7 @@ double mean_x(const ParticleStore& p, const std::vector<std::uint32_t>& index) {
 
 }  // namespace
 
-RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosity_divisor) {
+RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosity_divisor, bool side_walls) {
     if (std::abs(sp.thickness - sc.world.thickness) > 1e-12 * sp.thickness) {
         throw InputError(fmt::format("[simulation] thickness = {:g} m but the specimen {} was made with {:g} m",
                                      sc.world.thickness, sc.specimen->file.string(), sp.thickness));
@@ -117,18 +117,20 @@ RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosi
     }
     rock.area = sp.width() * sc.world.thickness;
     reset_gauges(rock);
+    if (side_walls) add_confining_walls(rock);
     return rock;
 }
 
-std::uint64_t relax_rock(RockWorld& rock, double ratio, std::uint64_t max_steps) {
-    std::uint64_t steps = 0;
-    while (steps < max_steps) {
-        rock.world.run(100);
-        steps += 100;
-        if (rock.world.unbalanced_force_ratio() < ratio) break;
-    }
-    reset_gauges(rock);
-    return steps;
+void add_confining_walls(RockWorld& rock) {
+    CREEPDEM_ASSERT(!rock.left_wall);
+    const auto walls = rock.world.walls();
+    const Wall bottom = walls[rock.bottom], top = walls[rock.top];
+    const double x_min = std::min(bottom.p0.x, bottom.p1.x), x_max = std::max(bottom.p0.x, bottom.p1.x);
+    const double margin = (x_max - x_min) / 3.0;  // the platens overhang the box by its width on each side
+    const double left = x_min + margin, right = x_max - margin;
+    const double y0 = bottom.p0.y - margin, y1 = top.p0.y + margin;
+    rock.left_wall = rock.world.add_wall({"left", {left, y1}, {left, y0}, {}, {}, {}, 0.0});
+    rock.right_wall = rock.world.add_wall({"right", {right, y0}, {right, y1}, {}, {}, {}, 0.0});
 }
 
 void reset_gauges(RockWorld& rock) {

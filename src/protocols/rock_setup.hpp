@@ -5,6 +5,7 @@
 // (flaws.hpp: open slots emptied, smooth joints across closed flaws), bonds installed, and the gauges that measure axial and lateral strain and axial stress.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "engine/world.hpp"
@@ -22,6 +23,8 @@ struct RockWorld {
     std::size_t flaw_removed_grains = 0;  ///< grains removed from open flaws' slots (flaws.hpp)
     std::size_t flaw_joint_contacts = 0;  ///< contacts given the smooth joint by closed flaws, at set-up
     std::vector<std::uint32_t> left, right;  ///< lateral gauge grains (within 2 R_max of each side)
+    /// Side walls of a confined test (add_confining_walls), absent in an unconfined one.
+    std::optional<std::uint32_t> left_wall, right_wall;
     double h0 = 0.0;                    ///< reference platen gap [m]
     double w0 = 0.0;                    ///< reference gauge width [m]
     double area = 0.0;                  ///< loaded section W0 t [m^2]
@@ -29,13 +32,14 @@ struct RockWorld {
     explicit RockWorld(const WorldSettings& s) : world(s) {}
 };
 
-/// Builds the world; `viscosity_divisor` is the creep protocol's time scale k (1 for no scaling).
-RockWorld make_rock_world(const Scenario& scenario, const Specimen& specimen, double viscosity_divisor = 1.0);
+/// Builds the world; `viscosity_divisor` is the creep protocol's time scale k (1 for no scaling);
+/// `side_walls`: with the two side walls of a confined test (add_confining_walls).
+RockWorld make_rock_world(const Scenario& scenario, const Specimen& specimen, double viscosity_divisor = 1.0,
+                          bool side_walls = false);
 
-/// Cycles with the platens held until the unbalanced-force ratio is below `ratio` (or `max_steps`), so
-/// that the locked-in genesis stress redistributes without side walls; then takes the gauges' references
-/// (H0, W0) from the relaxed state. Returns the steps taken.
-std::uint64_t relax_rock(RockWorld& rock, double ratio, std::uint64_t max_steps);
+/// Two vertical side walls on the specimen's box (x_min and x_max), as tall as the platens are wide,
+/// for a confining stress held by their servo (stages/lab_test.hpp, LabTest::set_confinement).
+void add_confining_walls(RockWorld& rock);
 
 /// Gauge readings (compression positive).
 struct RockGauges {

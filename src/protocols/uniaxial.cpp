@@ -15,6 +15,7 @@
 #include "io/plot.hpp"
 #include "protocols/flaws.hpp"
 #include "protocols/rock_setup.hpp"
+#include "protocols/stages/consolidate.hpp"
 #include "protocols/stages/relax.hpp"
 #include "protocols/stages/strain_ramp.hpp"
 #include "record/world_pictures.hpp"
@@ -189,7 +190,7 @@ UniaxialReport report_uniaxial(LabTest& test, const Scenario& sc, const RelaxRes
 
 int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& options) {
     const auto& p = std::get<UniaxialProtocolDef>(sc.protocol);
-    RockWorld rock = make_rock_world(sc, sp);
+    RockWorld rock = make_rock_world(sc, sp, 1.0, p.confining_stress > 0.0);
     World& world = rock.world;
     const std::size_t bonds = rock.bonds;
     LabTest test(rock, sc, options,
@@ -199,6 +200,7 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     RunRecorder& rec = test.recorder();
     RelaxResult relaxed;
     StrainRampResult ramp;
+    std::uint64_t consolidation_steps = 0;
     std::optional<World> at_peak;
     CrackInitiationCopies initiation(bonds);
     const std::vector<PictureSegment> flaw_lines = flaw_picture_segments(sc.flaws);
@@ -213,6 +215,7 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
         if (options.pictures) {
             write_world_pictures(world, options.dir / "pictures", "initial", sc.name + ": initial", nullptr, flaw_lines);
         }
+        if (p.confining_stress > 0.0) consolidation_steps = consolidate(test, {p.confining_stress}).steps;  // triaxial
         test.sample();
         // 2. Load at constant strain rate; the peak and the crack-initiation state are kept for pictures.
         ramp = strain_ramp(test, {p.strain_rate, p.ramp_steps, p.max_strain, p.stop_fraction, p.max_steps},
@@ -228,7 +231,13 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     test.snapshot();
     const std::string stop_reason = ramp_stop_text(ramp.stop);
 
-    const UniaxialReport report = report_uniaxial(test, sc, relaxed, ramp, p.strain_rate, p.imbalance_warning);
+    UniaxialReport report = report_uniaxial(test, sc, relaxed, ramp, p.strain_rate, p.imbalance_warning);
+    if (p.confining_stress > 0.0) {
+        report.results["confining_stress_Pa"] = p.confining_stress;
+        report.results["consolidation_steps"] = consolidation_steps;
+        report.results["deviatoric_peak_stress_Pa"] = report.analysis.ucs - p.confining_stress;
+        report.results["ucs_meaning"] = "peak axial stress sigma_1 under the confining stress (triaxial strength)";
+    }
     const UniaxialResults& r = report.analysis;
     const std::vector<std::string>& warnings = report.warnings;
     const HistoryTable& h = rec.history();

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "protocols/brazilian.hpp"
 #include "protocols/creep.hpp"
 #include "protocols/settle.hpp"
 #include "protocols/uniaxial.hpp"
@@ -34,6 +35,7 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
     if (scenario.specimen) {
         const Specimen specimen = obtain_specimen(*scenario.specimen, scenario.world.threads, overrides.progress);
         if (std::holds_alternative<CreepProtocolDef>(scenario.protocol)) return run_creep(scenario, specimen, options);
+        if (std::holds_alternative<BrazilianProtocolDef>(scenario.protocol)) return run_brazilian(scenario, specimen, options);
         return run_uniaxial(scenario, specimen, options);
     }
     World world = build_world(scenario);

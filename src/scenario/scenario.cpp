@@ -102,6 +102,7 @@ void read_uniaxial(TableReader& t, Scenario& s) {
     p.relax_ratio = t.number_or("relax_ratio", p.relax_ratio, Range::positive());
     p.relax_max_steps = static_cast<std::uint64_t>(t.integer_or("relax_max_steps", static_cast<std::int64_t>(p.relax_max_steps), 0, INT64_MAX));
     p.imbalance_warning = t.number_or("imbalance_warning", p.imbalance_warning, Range::positive());
+    p.confining_stress = t.number_or("confining_stress", 0.0, Range::non_negative());
     if (!s.specimen) t.fail("kind", "the uniaxial protocol needs a [specimen]");
     t.finish();
     s.protocol = p;
@@ -131,6 +132,7 @@ void read_creep(TableReader& t, Scenario& s) {
     p.relax_ratio = t.number_or("relax_ratio", p.relax_ratio, Range::positive());
     p.relax_max_steps = static_cast<std::uint64_t>(t.integer_or("relax_max_steps", static_cast<std::int64_t>(p.relax_max_steps), 0, INT64_MAX));
     p.solver = t.choice_or("solver", p.solver, {"explicit", "implicit"});
+    p.confining_stress = t.number_or("confining_stress", 0.0, Range::non_negative());
     if (p.solver == "implicit") {
         if (t.has("time_scale")) {
             t.fail("time_scale", "the implicit solver runs in physical time: remove time_scale (or use solver = \"explicit\")");
@@ -146,6 +148,20 @@ void read_creep(TableReader& t, Scenario& s) {
             t.integer_or("max_cascade_cycles", static_cast<std::int64_t>(p.max_cascade_cycles), 1, INT64_MAX));
     }
     if (!s.specimen) t.fail("kind", "the creep protocol needs a [specimen]");
+    t.finish();
+    s.protocol = p;
+}
+
+void read_brazilian(TableReader& t, Scenario& s) {
+    BrazilianProtocolDef p;
+    p.strain_rate = t.number_or("strain_rate", p.strain_rate, Range::positive());
+    p.stop_fraction = t.number_or("stop_fraction", p.stop_fraction, {0.0, 1.0, true, true});
+    p.max_strain = t.number_or("max_strain", p.max_strain, {0.0, 1.0, true, true});
+    p.max_steps = static_cast<std::uint64_t>(t.integer_or("max_steps", 0, 0, INT64_MAX));
+    p.ramp_steps = static_cast<std::uint64_t>(t.integer_or("ramp_steps", static_cast<std::int64_t>(p.ramp_steps), 0, INT64_MAX));
+    p.relax_ratio = t.number_or("relax_ratio", p.relax_ratio, Range::positive());
+    p.relax_max_steps = static_cast<std::uint64_t>(t.integer_or("relax_max_steps", static_cast<std::int64_t>(p.relax_max_steps), 0, INT64_MAX));
+    if (!s.specimen) t.fail("kind", "the brazilian protocol needs a [specimen]");
     t.finish();
     s.protocol = p;
 }
@@ -180,9 +196,10 @@ void read_specimen(TableReader& t, Scenario& s) {
 }
 
 void read_protocol(TableReader& t, Scenario& s) {
-    const std::string kind = t.choice("kind", {"settle", "uniaxial", "creep"});
+    const std::string kind = t.choice("kind", {"settle", "uniaxial", "creep", "brazilian"});
     if (kind == "uniaxial") return read_uniaxial(t, s);
     if (kind == "creep") return read_creep(t, s);
+    if (kind == "brazilian") return read_brazilian(t, s);
     SettleProtocolDef p;
     p.duration = t.number_or("duration", 0.0, Range::non_negative());
     p.max_steps = static_cast<std::uint64_t>(t.integer_or("max_steps", 0, 0, INT64_MAX));

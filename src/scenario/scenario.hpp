@@ -37,6 +37,21 @@ struct UniaxialProtocolDef {
     double relax_ratio = 1e-3;           ///< before loading: cycle until the unbalanced ratio is below this
     std::uint64_t relax_max_steps = 20000;
     double imbalance_warning = 0.1;      ///< warn when |F_top - F_bottom| / mean exceeds this pre-peak [-]
+    /// Lateral stress held by servo-controlled side walls [Pa]; 0 = unconfined (no side walls). When
+    /// > 0 the specimen is consolidated to it isotropically before the loading (a triaxial test).
+    double confining_stress = 0.0;
+};
+
+/// "brazilian": the specimen trimmed to the largest centred disc and compressed along a diameter
+/// between the two platens (the Brazilian test, ISRM 1978): sigma_t = 2 F / (pi D t).
+struct BrazilianProtocolDef {
+    double strain_rate = 0.2;            ///< platen approach rate over the diameter [1/s]
+    double stop_fraction = 0.7;          ///< stop once post-peak force < stop_fraction * peak [-]
+    double max_strain = 0.05;            ///< stop at this platen displacement / D in any case [-]
+    std::uint64_t max_steps = 0;
+    std::uint64_t ramp_steps = 2000;
+    double relax_ratio = 1e-3;
+    std::uint64_t relax_max_steps = 20000;
 };
 
 /// One stage of a creep test: hold `stress` for `duration` of physical time.
@@ -70,9 +85,12 @@ struct CreepProtocolDef {
     double min_step_factor = 1e-4;          ///< implicit: h >= this x the shortest viscous time [-]
     std::uint64_t max_relaxation_cycles = 200000;  ///< implicit: FIRE cycles per solve before giving up
     std::uint64_t max_cascade_cycles = 2000000;    ///< implicit: cycles of one cascade before "runaway"
+    /// Lateral stress held by servo-controlled side walls [Pa]; 0 = unconfined. When > 0 the specimen
+    /// is consolidated to it isotropically before the first stage; stage stresses are the axial stress.
+    double confining_stress = 0.0;
 };
 
-using ProtocolDef = std::variant<SettleProtocolDef, UniaxialProtocolDef, CreepProtocolDef>;
+using ProtocolDef = std::variant<SettleProtocolDef, UniaxialProtocolDef, CreepProtocolDef, BrazilianProtocolDef>;
 
 /// Bonds installed before the protocol runs (PFC "contact method bond gap").
 struct BondingDef {

@@ -1,6 +1,8 @@
 #include "specimen/specimen.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -90,6 +92,48 @@ Specimen load_specimen(const std::filesystem::path& csv) {
                                      csv.string(), s.size(), json_path.string(), j.value("particles", 0)));
     }
     return s;
+}
+
+void keep_grains(Specimen& s, const std::vector<bool>& keep) {
+    if (keep.size() != s.size())
+        throw InputError(fmt::format("keep: expected one entry per grain ({}), got {}", s.size(), keep.size()));
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        if (!keep[i]) continue;
+        s.id[n] = s.id[i];
+        s.x[n] = s.x[i];
+        s.y[n] = s.y[i];
+        s.radius[n] = s.radius[i];
+        s.density[n] = s.density[i];
+        s.group[n] = s.group[i];
+        ++n;
+    }
+    for (auto* v : {&s.x, &s.y, &s.radius, &s.density}) v->resize(n);
+    s.id.resize(n);
+    s.group.resize(n);
+}
+
+void fit_box_to_grains(Specimen& s) {
+    if (s.size() == 0) throw InputError("the specimen has no grains left");
+    s.x_min = s.y_min = std::numeric_limits<double>::infinity();
+    s.x_max = s.y_max = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s.x_min = std::min(s.x_min, s.x[i] - s.radius[i]);
+        s.y_min = std::min(s.y_min, s.y[i] - s.radius[i]);
+        s.x_max = std::max(s.x_max, s.x[i] + s.radius[i]);
+        s.y_max = std::max(s.y_max, s.y[i] + s.radius[i]);
+    }
+}
+
+Specimen trimmed_to_disc(const Specimen& s) {
+    Specimen disc = s;
+    const double cx = 0.5 * (s.x_min + s.x_max), cy = 0.5 * (s.y_min + s.y_max);
+    const double r = 0.5 * std::min(s.width(), s.height());
+    std::vector<bool> keep(s.size());
+    for (std::size_t i = 0; i < s.size(); ++i) keep[i] = std::hypot(s.x[i] - cx, s.y[i] - cy) + s.radius[i] <= r;
+    keep_grains(disc, keep);
+    fit_box_to_grains(disc);
+    return disc;
 }
 
 }  // namespace creepdem

@@ -36,6 +36,13 @@ Specimen specimen_from_world(const World& world, double x_min, double y_min, dou
 /// Adds the specimen's grains to `world` (keeping their ids); the world must have no particles yet.
 void add_specimen_to_world(const Specimen& specimen, World& world);
 
+/// Keeps the grains where keep[i] is true (one entry per grain; InputError otherwise), in their order.
+void keep_grains(Specimen& specimen, const std::vector<bool>& keep);
+/// The box becomes the grains' extent, so that platens placed on it touch the outermost grains.
+void fit_box_to_grains(Specimen& specimen);
+/// The grains wholly inside the largest disc centred in the box (the Brazilian disc), box fitted.
+Specimen trimmed_to_disc(const Specimen& specimen);
+
 /// Writes `csv` and `csv` with extension .json. Throws InputError on I/O failure.
 void save_specimen(const Specimen& specimen, const std::filesystem::path& csv);
 /// Reads a saved specimen; errors name the file, line and column.

@@ -19,6 +19,7 @@
 #include "protocols/rock_scenario.hpp"
 #include "io/fnv1a.hpp"
 #include "io/text_file.hpp"
+#include "protocols/brazilian.hpp"
 #include "protocols/creep.hpp"
 #include "protocols/uniaxial.hpp"
 #include "run/run_scenario.hpp"
@@ -146,6 +147,34 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
                     "c66430a47df9457a");
+}
+
+TEST(ResultHash, TriaxialAtAConfiningStress) {
+    // Side walls under the servo at 2 MPa: consolidation, then loading to 0.6 % strain.
+    const std::string text = test::rock_scenario_head("triaxial_hash", 30e6) +
+                             "[protocol]\nkind = \"uniaxial\"\nstrain_rate = 2.0\nmax_strain = 0.006\nconfining_stress = 2e6\n"
+                             "[output]\nhistory_every = 100\nvtk = false\n";
+    expect_recorded(run_on_specimen(run_uniaxial, text, "triaxial", 1), run_on_specimen(run_uniaxial, text, "triaxial", 2),
+                    "d41bb93825a5639c");
+}
+
+TEST(ResultHash, Brazilian) {
+    // The tiny specimen trimmed to a 10 mm disc, split between two platens with friction.
+    std::string text = test::rock_scenario_head("brazilian_hash", 30e6) +
+                       "[protocol]\nkind = \"brazilian\"\nstrain_rate = 2.0\n[output]\nhistory_every = 100\nvtk = false\n";
+    text.replace(text.find("friction = 0.0"), 14, "friction = 0.5");  // the platens' (ball_wall) friction
+    expect_recorded(run_on_specimen(run_brazilian, text, "brazilian", 1), run_on_specimen(run_brazilian, text, "brazilian", 2),
+                    "7c6d839444015a3e");
+}
+
+TEST(ResultHash, ConfinedCreepInPhysicalTime) {
+    // One 2 h stage at 6 MPa under 1 MPa of confinement, in physical time: the side walls are held by
+    // forces inside every equilibrium solve.
+    const std::string text = creep_head("confined_creep_hash", 1.0) +
+                             "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
+                             "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
+    expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
+                    "b56a733b77757baf");
 }
 
 }  // namespace

@@ -3,18 +3,20 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
+
 namespace creepdem {
 
 const std::vector<std::string>& LabTest::gauge_names() {
     static const std::vector<std::string> names = {"physical_time", "stage", "target_stress", "axial_strain",
                                                    "axial_stress", "lateral_strain", "stress_error", "platen_imbalance",
-                                                   "cracks_tension", "cracks_shear", "cracks"};
+                                                   "cracks_tension", "cracks_shear", "cracks", "lateral_stress"};
     return names;
 }
 
 LabTest::LabTest(RockWorld& rock, const Scenario& scenario, RecorderOptions options, std::vector<std::string> columns,
                  Settings settings)
-    : rock_(rock), options_(options), recorder_(scenario, rock.world, std::move(options), columns), settings_(settings) {
+    : rock_(rock), name_(scenario.name), options_(options), recorder_(scenario, rock.world, std::move(options), columns), settings_(settings) {
     const auto& gauges = gauge_names();
     for (const std::string& name : columns) {
         const auto g = std::find(gauges.begin(), gauges.end(), name);
@@ -51,6 +53,7 @@ RockGauges LabTest::sample() {
             case Column::CracksTension: v = static_cast<double>(cracks.tension); break;
             case Column::CracksShear: v = static_cast<double>(cracks.shear); break;
             case Column::Cracks: v = static_cast<double>(cracks.total()); break;
+            case Column::LateralStress: v = lateral_stress(); break;
             case Column::Value: v = values_[s.value]; break;
         }
         row_.push_back(v);
@@ -59,6 +62,52 @@ RockGauges LabTest::sample() {
     last_ = {rock_.world.step_count(), t, g, cracks.total()};
     if (interrupt_check_) interrupt_check_();
     return g;
+}
+
+namespace {
+
+// The side walls' normal stresses on the grains [Pa] (compression > 0): the left wall is pushed
+// towards -x, the right one towards +x; the loaded side is the platen gap x the thickness.
+struct SideStresses {
+    double left, right, area;
+};
+SideStresses side_stresses(const RockWorld& rock) {
+    const auto walls = rock.world.walls();
+    const double gap = walls[rock.top].p0.y - walls[rock.bottom].p0.y;
+    const double area = gap * rock.world.settings().thickness;
+    return {-walls[*rock.left_wall].force.x / area, walls[*rock.right_wall].force.x / area, area};
+}
+
+}  // namespace
+
+void LabTest::set_confinement(const Confinement& c) {
+    if (!rock_.left_wall || !rock_.right_wall)
+        throw InputError("LabTest: a confining stress needs the specimen's side walls (add_confining_walls)");
+    if (!(c.stress > 0.0)) throw InputError("confining_stress: expected a positive stress [Pa]");
+    confinement_ = c;
+}
+
+double LabTest::lateral_stress() const {
+    if (!rock_.left_wall) return 0.0;
+    const SideStresses s = side_stresses(rock_);
+    return 0.5 * (s.left + s.right);
+}
+
+void LabTest::step() {
+    World& w = rock_.world;
+    if (confinement_) {
+        // The servo law of the platens (engine/servo.hpp) on each side wall; closing = towards the grains.
+        const double dt = w.timestep();
+        const SideStresses s = side_stresses(rock_);
+        const std::uint32_t left = *rock_.left_wall, right = *rock_.right_wall;
+        const double vl = servo_velocity(confinement_->stress, s.left, s.area,
+                                         w.wall_stiffness(left, World::WallContacts::loaded), dt, confinement_->servo);
+        const double vr = servo_velocity(confinement_->stress, s.right, s.area,
+                                         w.wall_stiffness(right, World::WallContacts::loaded), dt, confinement_->servo);
+        w.walls()[left].velocity = {vl, 0.0};
+        w.walls()[right].velocity = {-vr, 0.0};
+    }
+    w.step();
 }
 
 void LabTest::sample_if_new() {

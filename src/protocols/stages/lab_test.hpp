@@ -15,14 +15,23 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "engine/servo.hpp"
 #include "protocols/rock_setup.hpp"
 #include "record/run_recorder.hpp"
 
 namespace creepdem {
+
+/// A confining stress held on the specimen's sides by the servo of two side walls (rock_setup.hpp,
+/// add_confining_walls), at every step of every stage.
+struct Confinement {
+    double stress = 0.0;                 ///< lateral stress held [Pa], > 0
+    ServoSettings servo{0.5, 0.5};       ///< PFC servo alpha [-] and speed cap [m/s]
+};
 
 /// Why a hold stage (stress_hold.hpp, strain_hold.hpp) ended.
 enum class HoldStop { Done, StepLimit, Failure };
@@ -50,8 +59,17 @@ public:
 
     /// The gauges a history column can name: physical_time, stage, target_stress, axial_strain,
     /// axial_stress, lateral_strain, stress_error (relative error of the top platen's stress against
-    /// the target), platen_imbalance (|F_top - F_bottom| / mean), cracks_tension, cracks_shear, cracks.
+    /// the target), platen_imbalance (|F_top - F_bottom| / mean), cracks_tension, cracks_shear, cracks,
+    /// lateral_stress (of the side walls of a confined test).
     static const std::vector<std::string>& gauge_names();
+
+    /// One step of the world; with a confinement, the side walls' servo first.
+    void step();
+    /// Holds `c` from the next step on (the rock needs its side walls: add_confining_walls).
+    void set_confinement(const Confinement& c);
+    [[nodiscard]] const std::optional<Confinement>& confinement() const { return confinement_; }
+    /// Mean normal stress of the two side walls on the grains [Pa] (0 without side walls).
+    [[nodiscard]] double lateral_stress() const;
 
     /// One history row; returns the gauge readings it recorded.
     RockGauges sample();
@@ -79,6 +97,7 @@ public:
     /// The physical-time creep solver keeps its own clock (the world's stands still in its solves).
     void hold_clock(double physical_time);
 
+    [[nodiscard]] const std::string& name() const { return name_; }  ///< the scenario's
     [[nodiscard]] RockWorld& rock() { return rock_; }
     [[nodiscard]] const RockWorld& rock() const { return rock_; }
     [[nodiscard]] World& world() { return rock_.world; }
@@ -92,13 +111,14 @@ public:
 
 private:
     enum class Column { PhysicalTime, Stage, TargetStress, AxialStrain, AxialStress, LateralStrain, StressError,
-                        PlatenImbalance, CracksTension, CracksShear, Cracks, Value };
+                        PlatenImbalance, CracksTension, CracksShear, Cracks, LateralStress, Value };
     struct ColumnSource {
         Column column;
         std::size_t value = 0;  ///< index into values_ when column == Value
     };
 
     RockWorld& rock_;
+    std::string name_;
     RecorderOptions options_;
     RunRecorder recorder_;
     Settings settings_;
@@ -113,6 +133,7 @@ private:
     double held_time_ = 0.0;
     double progress_first_ = 0.0, progress_width_ = 1.0;
     std::function<void()> interrupt_check_;
+    std::optional<Confinement> confinement_;
 };
 
 }  // namespace creepdem

@@ -4,9 +4,14 @@ namespace creepdem {
 
 RelaxResult relax(LabTest& test, const Relax& stage) {
     RockWorld& rock = test.rock();
-    for (Wall& w : rock.world.walls()) w.velocity = {0.0, 0.0};
+    rock.world.walls()[rock.top].velocity = rock.world.walls()[rock.bottom].velocity = {0.0, 0.0};
     RelaxResult r;
-    r.steps = relax_rock(rock, stage.unbalanced_ratio, stage.max_steps);
+    while (r.steps < stage.max_steps) {
+        for (int k = 0; k < 100; ++k) test.step();
+        r.steps += 100;
+        if (rock.world.unbalanced_force_ratio() < stage.unbalanced_ratio) break;
+    }
+    reset_gauges(rock);
     r.unbalanced_ratio = rock.world.unbalanced_force_ratio();
     r.stop = r.unbalanced_ratio < stage.unbalanced_ratio ? RelaxStop::Equilibrium : RelaxStop::StepLimit;
     return r;

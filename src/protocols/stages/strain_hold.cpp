@@ -7,7 +7,7 @@ namespace creepdem {
 StrainHoldResult strain_hold(LabTest& test, const StrainHold& stage) {
     RockWorld& rock = test.rock();
     World& world = rock.world;
-    for (Wall& w : world.walls()) w.velocity = {0.0, 0.0};
+    world.walls()[rock.top].velocity = world.walls()[rock.bottom].velocity = {0.0, 0.0};
     const std::uint64_t every = test.settings().history_every;
     StrainHoldResult r;
     r.first_row = test.last_row();
@@ -17,7 +17,7 @@ StrainHoldResult strain_hold(LabTest& test, const StrainHold& stage) {
     while (world.time() < t_end) {
         const std::uint64_t k = world.step_count() - start;
         if (stage.max_steps && k >= stage.max_steps) { r.stop = HoldStop::StepLimit; break; }
-        world.step();
+        test.step();
         if ((k + 1) % every == 0) {
             const RockGauges g = test.sample();
             test.progress((world.time() - t_start) / (t_end - t_start),

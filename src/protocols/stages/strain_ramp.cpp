@@ -24,7 +24,7 @@ StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampO
             stage.ramp_steps ? std::min(1.0, static_cast<double>(k + 1) / static_cast<double>(stage.ramp_steps)) : 1.0;
         walls[rock.bottom].velocity = {0.0, v * ramp};
         walls[rock.top].velocity = {0.0, -v * ramp};
-        world.step();
+        test.step();
         if ((k + 1) % every == 0) {
             const RockGauges g = test.sample();
             const double strain = g.axial_strain, stress = g.axial_stress;

@@ -71,7 +71,7 @@ StressHoldResult stress_hold(LabTest& test, const StressHold& stage) {
         const double v = servo_velocity(stage.stress, walls[rock.top].force.y / rock.area, rock.area,
                                         world.wall_stiffness(rock.top, World::WallContacts::loaded), dt, stage.servo);
         walls[rock.top].velocity = {0.0, -v};  // closing = moving down
-        world.step();
+        test.step();
         if (++n % every != 0) continue;
         const double rate = trailing_rate(t, e, 2 * w + 1);  // per physical second, before this sample
         test.set_value("strain_rate", rate);

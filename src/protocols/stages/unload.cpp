@@ -19,7 +19,7 @@ UnloadResult unload(LabTest& test, const Unload& stage) {
         if (stage.max_steps && k >= stage.max_steps) { r.stop = UnloadStop::StepLimit; break; }
         walls[rock.bottom].velocity = {0.0, -v};
         walls[rock.top].velocity = {0.0, v};
-        world.step();
+        test.step();
         if ((k + 1) % every == 0) {
             const RockGauges g = test.sample();
             const double span = stress_at_start - stage.to_stress;

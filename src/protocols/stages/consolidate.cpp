@@ -1,0 +1,47 @@
+#include "protocols/stages/consolidate.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace creepdem {
+
+ConsolidateResult consolidate(LabTest& test, const Consolidate& stage) {
+    RockWorld& rock = test.rock();
+    World& world = rock.world;
+    test.set_confinement({stage.stress, stage.servo});
+    std::span<Wall> walls = world.walls();
+    walls[rock.bottom].velocity = {0.0, 0.0};
+    const std::uint64_t every = test.settings().history_every;
+    ConsolidateResult r;
+    r.first_row = test.last_row();
+    const std::uint64_t start = world.step_count();
+    while (true) {
+        const std::uint64_t k = world.step_count() - start;
+        if (k >= stage.max_steps) { r.stop = ConsolidateStop::StepLimit; break; }
+        const double dt = world.timestep();
+        const double v = servo_velocity(stage.stress, walls[rock.top].force.y / rock.area, rock.area,
+                                        world.wall_stiffness(rock.top, World::WallContacts::loaded), dt, stage.servo);
+        walls[rock.top].velocity = {0.0, -v};  // closing = moving down
+        test.step();
+        if ((k + 1) % every != 0) continue;
+        const RockGauges g = test.sample();
+        const double axial_error = std::abs(g.top_force / rock.area - stage.stress) / stage.stress;
+        const double lateral_error = std::abs(test.lateral_stress() - stage.stress) / stage.stress;
+        test.progress(0.0, fmt::format("consolidating to {:.3g} MPa: axial {:.3g}, lateral {:.3g} MPa", stage.stress / 1e6,
+                                       g.axial_stress / 1e6, test.lateral_stress() / 1e6));
+        if (axial_error < stage.tolerance && lateral_error < stage.tolerance &&
+            world.unbalanced_force_ratio() < stage.unbalanced_ratio)
+            break;
+    }
+    walls[rock.top].velocity = {0.0, 0.0};
+    r.steps = world.step_count() - start;
+    test.sample_if_new();
+    r.axial_stress = test.last_sample().gauges.axial_stress;
+    r.lateral_stress = test.lateral_stress();
+    reset_gauges(rock);
+    r.last_row = test.last_row();
+    return r;
+}
+
+}  // namespace creepdem

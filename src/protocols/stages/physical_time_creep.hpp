@@ -1,0 +1,112 @@
+#pragma once
+// Stage: hold an axial stress for a physical duration in physical time (docs/creep-physical-time.md,
+// docs/theory/physical-time-creep.md §7): creep steps h with the exact exponential update of every
+// Burgers contact and a FIRE equilibrium solve between them, the clock frozen during load changes and
+// cascades.
+//
+// The load change: a quasi-static ramp of the platen stress from the previous hold's stress (0 before
+// the first) to this one's, the dashpots locked; a bond that would break is located on the ramp and
+// its cascade solved before the ramp goes on. Step control: h starts at h_min = min_step_factor x
+// tau_min after each load change or event, grows by at most 2 per step under the viscous-rate
+// indicator rho (target rate_tolerance) and is capped at max_step_fraction x the hold. A step in which
+// a bond breaks is rejected and halved until it is shorter than event_time_tolerance x the hold (the
+// failure located in time), then accepted and the cascade is solved with h = 0 until no bond breaks in
+// a solve. A cascade that does not settle within max_cascade_cycles, or an equilibrium that cannot be
+// found even at h_min, is creep failure, reported with the stage and the physical time.
+//
+// One PhysicalTimeCreep serves the holds of a test in turn: it keeps the clock (LabTest::hold_clock),
+// the solver settings from its quasi-static check and the last load's predictor. History stage values:
+// step_h (the creep step), rejected_steps (so far), relaxation_cycles (of the last solve).
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "protocols/creep_report.hpp"
+#include "protocols/implicit_creep.hpp"
+#include "protocols/stages/lab_test.hpp"
+
+namespace creepdem {
+
+struct PhysicalTimeSettings {
+    double rate_tolerance = 0.025;          ///< target of the viscous-rate indicator rho [-]
+    double equilibrium_tolerance = 1e-6;    ///< FIRE unbalanced ratio [-]
+    double event_time_tolerance = 1e-6;     ///< bond failures located to this x the hold's duration [-]
+    double max_step_fraction = 0.2;         ///< h <= this x the hold's duration [-]
+    double min_step_factor = 1e-4;          ///< h >= this x the shortest viscous time [-]
+    std::uint64_t max_relaxation_cycles = 200000;  ///< FIRE cycles per solve before giving up
+    std::uint64_t max_cascade_cycles = 2000000;    ///< cycles of one cascade before "runaway"
+    double failure_strain = 0.05;           ///< creep failure at this axial strain [-]
+};
+
+/// One hold as the solver ran it: the shared record, the outcome and the solver's counters.
+struct PhysicalTimeHoldResult {
+    HoldStop stop = HoldStop::Done;          ///< Done or Failure
+    CreepStageRecord record;
+    std::optional<CreepFailure> failure;
+    std::uint64_t steps = 0, rejected = 0, cycles = 0, load_cycles = 0, cascade_cycles = 0, events = 0;
+    std::uint64_t location_solves = 0;       ///< rejected trials that located a bond failure (secant)
+    std::uint64_t load_events = 0, load_location_solves = 0;  ///< the same on the load ramp
+    // The hold's platen and time limits (internal to the solver).
+    FirePlaten platen{0, 0.0};
+    double t_end = 0.0, h_max = 0.0, t_event = 0.0;  ///< [s]
+    double from_stress = 0.0, increment = 0.0;       ///< the load change [Pa]
+};
+
+class PhysicalTimeCreep {
+public:
+    /// After relaxation. Checks that the problem is quasi-static (the shortest viscous time >= 100 x the
+    /// elastic wave transit time; InputError otherwise) and holds the test's clock from here.
+    PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& settings);
+
+    /// One load stage (LabTest::begin_load_stage is called here): load change, then creep steps.
+    PhysicalTimeHoldResult hold(double stress, double duration);
+
+    [[nodiscard]] double time() const { return t_; }                       ///< physical time [s]
+    [[nodiscard]] double shortest_viscous_time() const { return tau_min_; }  ///< [s]
+    [[nodiscard]] double wave_transit_time() const { return t_wave_; }       ///< [s]
+    [[nodiscard]] double explicit_timestep() const { return dt_explicit_; }  ///< [s]
+    [[nodiscard]] std::uint64_t total_cycles() const { return total_cycles_; }
+    [[nodiscard]] std::uint64_t rejected_steps() const { return rejected_total_; }
+    /// Every bond-failure event: stage, physical_time_s, bonds_broken, in_cascade.
+    [[nodiscard]] const nlohmann::json& events() const { return events_; }
+
+private:
+    // Why a solve sequence (a cascade, the load ramp) could not go on.
+    struct Trouble {
+        CreepFailureKind kind;
+        std::string reason;
+    };
+
+    RockWorld& rock() { return test_.rock(); }
+    const RockWorld& rock() const { return test_.rock(); }
+    RockGauges sample();
+    void fail(PhysicalTimeHoldResult& st, CreepFailureKind kind, std::string reason);
+    void fail(PhysicalTimeHoldResult& st, const Trouble& trouble) { fail(st, trouble.kind, trouble.reason); }
+    static bool running(const PhysicalTimeHoldResult& st) { return st.stop == HoldStop::Done; }
+    std::optional<Trouble> cascade(PhysicalTimeHoldResult& st, const FirePlaten& platen);
+    FirePlaten platen_at(const PhysicalTimeHoldResult& st, double fraction) const;
+    std::uint64_t ramp_load(PhysicalTimeHoldResult& st);
+    void creep_steps(PhysicalTimeHoldResult& st, const FirePlaten& creep_platen);
+
+    LabTest& test_;
+    World& world_;
+    PhysicalTimeSettings s_;
+    // Clock, load and the history's stage values.
+    double t_ = 0.0, target_ = 0.0, last_stress_ = 0.0, h_used_ = 0.0;
+    std::uint64_t rejected_total_ = 0, cycles_step_ = 0, total_cycles_ = 0;
+    // Set-up: time scales, solver settings.
+    double tau_min_ = 0.0, t_wave_ = 0.0, dt_explicit_ = 0.0, h_min_ = 0.0, collapse_y_ = 0.0;
+    double axial_stiffness_ = 0.0;  // secant axial stiffness of the last load [N/m] (coarse correction)
+    std::uint64_t coarse_interval_ = 10;
+    FireSettings fs_, fs_creep_;
+    // The last elastic load change's move, for the next one's predictor.
+    AssemblyPositions load_from_, load_to_;
+    double load_increment_ = 0.0;
+    nlohmann::json events_ = nlohmann::json::array();
+};
+
+}  // namespace creepdem
