@@ -11,6 +11,7 @@ option(CREEPDEM_BENCH    "Build the Google Benchmark target"              ${PROJ
 option(CREEPDEM_SANITIZE "Build with AddressSanitizer + UBSan (Debug use)" OFF)
 option(CREEPDEM_WERROR   "Treat warnings as errors"                       OFF)
 option(CREEPDEM_PYTHON   "Build the Python package (pybind11)"            ${PROJECT_IS_TOP_LEVEL})
+option(CREEPDEM_UNITY_FLOORS "Compile each floor of src/ as one unity unit" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -18,4 +18,8 @@ function(creepdem_add_floor folder)
   target_link_libraries(${target} PUBLIC ${FLOOR_PUBLIC} PRIVATE ${FLOOR_PRIVATE})
   creepdem_set_warnings(${target})
   creepdem_set_sanitizers(${target})
+  if(CREEPDEM_UNITY_FLOORS)
+    # Eight sources per translation unit (the sanitizer build: compile time, not speed, is what counts).
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
 endfunction()

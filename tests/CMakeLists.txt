@@ -12,9 +12,22 @@ function(creepdem_test_settings name)
   creepdem_set_sanitizers(${name})
 endfunction()
 
+set(CREEPDEM_TESTS_COMPILED_ALONE
+  test_wing_cracks.cpp test_burgers_exponential.cpp test_linear_model.cpp test_parallel_bond.cpp
+  test_smooth_joint.cpp test_flaw_scenario.cpp test_cli_calibrate_creep.cpp test_parallel_bond_world.cpp
+  test_smooth_joint_world.cpp)
+
 function(creepdem_add_tests name label)
   add_executable(${name} ${ARGN})
   creepdem_test_settings(${name})
+  # Eight test files per translation unit: the gtest and project headers are parsed once per batch.
+  # Files whose anonymous-namespace helpers share a name with a neighbour's are compiled alone.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  foreach(file ${ARGN})
+    if(file IN_LIST CREEPDEM_TESTS_COMPILED_ALONE)
+      set_source_files_properties(${file} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+    endif()
+  endforeach()
   if(label STREQUAL "cli")
     add_dependencies(${name} creepdem)  # these tests run the binary
   endif()

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "core/angles.hpp"
 #include "core/atomic_file.hpp"
 #include "io/json_summary.hpp"
 #include "render/rose_diagram.hpp"
@@ -16,7 +17,6 @@ namespace creepdem::analysis {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 nlohmann::json rank_or_null(std::size_t cluster) {
     return cluster == kNoCluster ? nlohmann::json(nullptr) : nlohmann::json(cluster + 1);
@@ -85,12 +85,12 @@ AxialMean axial_mean(std::span<const double> angles_deg, std::span<const double>
     double c = 0.0, s = 0.0, sw = 0.0;
     for (std::size_t i = 0; i < angles_deg.size(); ++i) {
         const double w = weights.empty() ? 1.0 : weights[i];
-        c += w * std::cos(2.0 * angles_deg[i] * kDeg);
-        s += w * std::sin(2.0 * angles_deg[i] * kDeg);
+        c += w * std::cos(2.0 * angles_deg[i] * kRadiansPerDegree);
+        s += w * std::sin(2.0 * angles_deg[i] * kRadiansPerDegree);
         sw += w;
     }
     if (!(sw > 0.0)) return {};
-    return {fold_axial_deg(0.5 * std::atan2(s, c) / kDeg), std::hypot(c, s) / sw};
+    return {fold_axial_deg(0.5 * std::atan2(s, c) / kRadiansPerDegree), std::hypot(c, s) / sw};
 }
 
 std::string clusters_csv(std::span<const CrackCluster> clusters) {

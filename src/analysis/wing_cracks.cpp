@@ -6,19 +6,19 @@
 
 #include <fmt/format.h>
 
+#include "core/angles.hpp"
 #include "core/error.hpp"
 
 namespace creepdem::analysis {
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double dist2(double ax, double ay, double bx, double by) { return (ax - bx) * (ax - bx) + (ay - by) * (ay - by); }
 
 /// Whether crack c lies alongside flaw f, away from its tips (see the header, rule 2).
 bool beside_flaw(const Crack& c, const FlawSpec& f, double tip_radius) {
-    const double ux = std::cos(f.angle_deg * kDeg), uy = std::sin(f.angle_deg * kDeg);
+    const double ux = std::cos(f.angle_deg * kRadiansPerDegree), uy = std::sin(f.angle_deg * kRadiansPerDegree);
     const double rx = c.x - f.centre_x, ry = c.y - f.centre_y;
     const double along = rx * ux + ry * uy, across = -rx * uy + ry * ux;
     return std::abs(across) <= tip_radius && std::abs(along) < 0.5 * f.length - tip_radius;
@@ -42,8 +42,8 @@ std::size_t tip_cluster(std::span<const Crack> cracks, std::span<const CrackClus
 std::vector<FlawTip> flaw_tips(std::span<const FlawSpec> flaws) {
     std::vector<FlawTip> tips;
     for (std::size_t f = 0; f < flaws.size(); ++f) {
-        const double hx = 0.5 * flaws[f].length * std::cos(flaws[f].angle_deg * kDeg);
-        const double hy = 0.5 * flaws[f].length * std::sin(flaws[f].angle_deg * kDeg);
+        const double hx = 0.5 * flaws[f].length * std::cos(flaws[f].angle_deg * kRadiansPerDegree);
+        const double hy = 0.5 * flaws[f].length * std::sin(flaws[f].angle_deg * kRadiansPerDegree);
         tips.push_back({f, 0, flaws[f].centre_x - hx, flaws[f].centre_y - hy});
         tips.push_back({f, 1, flaws[f].centre_x + hx, flaws[f].centre_y + hy});
     }
@@ -95,7 +95,7 @@ WingReport find_wing_cracks(std::span<const Crack> cracks, std::span<const Crack
             }
             wing.axis = principal_axis_about(x, y, w, tip.x, tip.y);
             // Orient the axis away from the tip: the side holding the larger weighted projection.
-            double ux = std::cos(wing.axis.angle_deg * kDeg), uy = std::sin(wing.axis.angle_deg * kDeg);
+            double ux = std::cos(wing.axis.angle_deg * kRadiansPerDegree), uy = std::sin(wing.axis.angle_deg * kRadiansPerDegree);
             double moment = 0.0;
             for (std::size_t k = 0; k < x.size(); ++k) moment += w[k] * ((x[k] - tip.x) * ux + (y[k] - tip.y) * uy);
             wing.direction_deg = wing.axis.angle_deg;

@@ -6,13 +6,13 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "calibrate/secant_calibration.hpp"
 #include "core/error.hpp"
 
 namespace creepdem::calibrate {
 
 namespace {
 
-constexpr double kMaxLogStep = 1.3862943611198906;  // ln 4: no run more than 4x away from the last
 
 bool positive_finite(double x) { return x > 0.0 && std::isfinite(x); }
 

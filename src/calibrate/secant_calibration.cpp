@@ -12,7 +12,6 @@ namespace creepdem::calibrate {
 
 namespace {
 
-constexpr double kMaxLogStep = 1.3862943611198906;  // ln 4: no run more than 4x away from the last
 
 double worst_error(const CalibrationStep& s) { return std::max(std::abs(s.young_modulus_error), std::abs(s.ucs_error)); }
 

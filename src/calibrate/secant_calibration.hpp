@@ -16,6 +16,10 @@
 
 namespace creepdem::calibrate {
 
+/// The secant steps' cap in log space, ln 4: no run more than 4x away from the last (both secant
+/// calibrations, the UCS one here and the creep one in creep_secant.cpp).
+inline constexpr double kMaxLogStep = 1.3862943611198906;
+
 struct MacroTargets {
     double young_modulus = 0.0;  ///< E50 target [Pa]
     double ucs = 0.0;            ///< target uniaxial compressive strength [Pa]
