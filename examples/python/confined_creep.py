@@ -88,7 +88,10 @@ ax2 = ax.twinx()
 ax2.step(hours, h["target_stress"] / 1e6, "r:", where="post", label="sigma_1")
 ax2.set_ylabel("sigma_1 [MPa]", color="r")
 ax.set_title(f"creep at sigma_3 = {CONFINING_STRESS / 1e6:g} MPa, in physical time")
-fig.legend(loc="upper left")
+ax.set_ylim(bottom=min(0.0, 100 * float(np.min(-h["lateral_strain"]))),
+            top=1.5 * 100 * float(np.quantile(h["axial_strain"], 0.98)))  # the creep, not the collapse
+ax.legend(loc="upper left")
+ax2.legend(loc="lower right")
 fig.tight_layout()
 fig.savefig(OUT / "strain_time.png", dpi=120)
 print(f"results in {OUT} ({np.count_nonzero(h['stage'] > 0)} rows in the stages)")
