@@ -10,6 +10,9 @@ function(creepdem_test_settings name)
     CREEPDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   creepdem_set_warnings(${name})
   creepdem_set_sanitizers(${name})
+  # The tests' own code is light (the simulations run in the libraries, built at -O3): -O1 cuts
+  # a quarter of their compile time in the release build.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
 endfunction()
 
 set(CREEPDEM_TESTS_COMPILED_ALONE

@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <string>
 
 #include <pybind11/functional.h>
@@ -8,6 +9,7 @@
 #include "bindings.hpp"
 #include "core/error.hpp"
 #include "engine/crack.hpp"
+#include "engine/models/contact_model.hpp"
 #include "engine/models/model_list.hpp"
 #include "engine/world.hpp"
 #include "run/run_scenario.hpp"
@@ -57,6 +59,44 @@ py::dict contact_columns(const World& w) {
     d["cx"] = array_copy(cx);
     d["cy"] = array_copy(cy);
     return d;
+}
+
+// One model's contact table as columns (copies): i, j (a wall index for wall contacts) and the
+// model's named state (engine/models/state_fields.hpp).
+template <class M>
+py::dict table_columns(const ContactTable<M>& t) {
+    static_assert(DescribesState<M>, "every model of ModelList lists its state fields (state_fields.hpp)");
+    py::dict d;
+    std::vector<std::uint32_t> i, j;
+    for (const ContactPair& pr : t.pair) {
+        i.push_back(pr.i);
+        j.push_back(pr.j);
+    }
+    d["i"] = array_copy(i);
+    d["j"] = array_copy(j);
+    for (const auto& field : M::state_fields()) {
+        std::vector<double> v;
+        v.reserve(t.size());
+        for (const auto& s : t.state) v.push_back(field.read(s));
+        d[field.name] = array_copy(v);
+    }
+    return d;
+}
+
+py::dict contact_table(const World& w, const std::string& model, bool walls) {
+    std::optional<py::dict> d;
+    std::apply([&](auto... m) {
+        ((model == decltype(m)::name
+              ? (void)(d = walls ? table_columns(w.wall_table<decltype(m)>()) : table_columns(w.ball_table<decltype(m)>()))
+              : (void)0),
+         ...);
+    }, ModelList{});
+    if (!d) {
+        std::string names;
+        for (const auto& n : model_names()) names += (names.empty() ? "" : ", ") + n;
+        throw InputError("World.contact_table: no contact model '" + model + "' (expected one of " + names + ")");
+    }
+    return *d;
 }
 
 py::dict crack_columns(const World& w) {
@@ -178,6 +218,10 @@ void bind_world(py::module_& m) {
         .def("contacts", &contact_columns,
              "Every contact as numpy columns: i, j (a wall index when with_wall), model (index in model_names), normal\n"
              "(nx, ny), overlap [m], fn (compression > 0) and fs [N], contact point (cx, cy) [m].")
+        .def("contact_table", &contact_table, py::arg("model"), py::arg("walls") = false,
+             "One model's contacts with their named state as numpy columns (copies): i, j (a wall index when walls)\n"
+             "and the model's fields, e.g. parallel_bond: bonded, bond_fn, bond_fs [N], bond_moment [N m], tensile_strength\n"
+             "[Pa]; burgers: normal_force [N], normal_kelvin, normal_dashpot [m], ... (docs/python.md lists them).")
         .def("cracks", &crack_columns,
              "The crack log as numpy columns (cracks.csv): step, time [s], x, y [m], angle_deg, shear (1) or tension (0),\n"
              "id1, id2, stress, strength [Pa], length [m].")

@@ -175,6 +175,10 @@ public:
     ContactTable<M>& ball_table() { return std::get<ContactTable<M>>(ball_tables_); }
     template <class M>
     ContactTable<M>& wall_table() { return std::get<ContactTable<M>>(wall_tables_); }
+    template <class M>
+    const ContactTable<M>& ball_table() const { return std::get<ContactTable<M>>(ball_tables_); }
+    template <class M>
+    const ContactTable<M>& wall_table() const { return std::get<ContactTable<M>>(wall_tables_); }
 
 private:
     template <class... M> using TablesOf = std::tuple<ContactTable<M>...>;

@@ -92,8 +92,9 @@ void read_particles(TableReader& t, Scenario& s) {
     s.random_particles = p;
 }
 
-void read_uniaxial(TableReader& t, Scenario& s) {
-    UniaxialProtocolDef p;
+// The keys of a test loaded by a strain ramp after a relaxation (uniaxial, brazilian).
+template <class Protocol>
+void read_ramp_keys(TableReader& t, Protocol& p) {
     p.strain_rate = t.number_or("strain_rate", p.strain_rate, Range::positive());
     p.stop_fraction = t.number_or("stop_fraction", p.stop_fraction, {0.0, 1.0, true, true});
     p.max_strain = t.number_or("max_strain", p.max_strain, {0.0, 1.0, true, true});
@@ -101,6 +102,11 @@ void read_uniaxial(TableReader& t, Scenario& s) {
     p.ramp_steps = static_cast<std::uint64_t>(t.integer_or("ramp_steps", static_cast<std::int64_t>(p.ramp_steps), 0, INT64_MAX));
     p.relax_ratio = t.number_or("relax_ratio", p.relax_ratio, Range::positive());
     p.relax_max_steps = static_cast<std::uint64_t>(t.integer_or("relax_max_steps", static_cast<std::int64_t>(p.relax_max_steps), 0, INT64_MAX));
+}
+
+void read_uniaxial(TableReader& t, Scenario& s) {
+    UniaxialProtocolDef p;
+    read_ramp_keys(t, p);
     p.imbalance_warning = t.number_or("imbalance_warning", p.imbalance_warning, Range::positive());
     p.confining_stress = t.number_or("confining_stress", 0.0, Range::non_negative());
     if (!s.specimen) t.fail("kind", "the uniaxial protocol needs a [specimen]");
@@ -154,13 +160,7 @@ void read_creep(TableReader& t, Scenario& s) {
 
 void read_brazilian(TableReader& t, Scenario& s) {
     BrazilianProtocolDef p;
-    p.strain_rate = t.number_or("strain_rate", p.strain_rate, Range::positive());
-    p.stop_fraction = t.number_or("stop_fraction", p.stop_fraction, {0.0, 1.0, true, true});
-    p.max_strain = t.number_or("max_strain", p.max_strain, {0.0, 1.0, true, true});
-    p.max_steps = static_cast<std::uint64_t>(t.integer_or("max_steps", 0, 0, INT64_MAX));
-    p.ramp_steps = static_cast<std::uint64_t>(t.integer_or("ramp_steps", static_cast<std::int64_t>(p.ramp_steps), 0, INT64_MAX));
-    p.relax_ratio = t.number_or("relax_ratio", p.relax_ratio, Range::positive());
-    p.relax_max_steps = static_cast<std::uint64_t>(t.integer_or("relax_max_steps", static_cast<std::int64_t>(p.relax_max_steps), 0, INT64_MAX));
+    read_ramp_keys(t, p);
     if (!s.specimen) t.fail("kind", "the brazilian protocol needs a [specimen]");
     t.finish();
     s.protocol = p;

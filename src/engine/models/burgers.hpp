@@ -31,6 +31,7 @@
 #include <string_view>
 
 #include "engine/contact_kinematics.hpp"
+#include "engine/models/state_fields.hpp"
 
 namespace creepdem {
 
@@ -202,6 +203,23 @@ struct BurgersModel {
     /// Reads the parameters from a scenario table (docs/models/burgers.md).
     static Params read(TableReader& table);
     static State create(const Params& p, const ContactGeometry& g);
+    /// The named contact state, field by field (state_fields.hpp).
+    static std::array<StateField<State>, 12> state_fields() {
+        return {{
+            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
+            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
+            StateField<State>{"active", "-", [](const State& s) { return s.active ? 1.0 : 0.0; }},
+            StateField<State>{"normal_force", "N", [](const State& s) { return s.normal.force; }},
+            StateField<State>{"normal_kelvin", "m", [](const State& s) { return s.normal.kelvin; }},
+            StateField<State>{"normal_dashpot", "m", [](const State& s) { return s.normal.dashpot; }},
+            StateField<State>{"shear_force", "N", [](const State& s) { return s.shear.force; }},
+            StateField<State>{"shear_kelvin", "m", [](const State& s) { return s.shear.kelvin; }},
+            StateField<State>{"shear_dashpot", "m", [](const State& s) { return s.shear.dashpot; }},
+            StateField<State>{"normal_gap", "m", [](const State& s) { return s.normal_gap; }},
+            StateField<State>{"viscous_energy", "J", [](const State& s) { return s.viscous_energy; }},
+            StateField<State>{"slip_energy", "J", [](const State& s) { return s.slip_energy; }},
+        }};
+    }
     static ContactForce update(State& s, const ContactKinematics& k, double dt);
     /// update() during an implicit creep step: the same laws (no tension, Coulomb cap) evaluated from
     /// the step's start state and the total increment; dt plays no part.

@@ -42,6 +42,11 @@ concept ContactModel = requires(TableReader& table, const typename M::Params& p,
 // ---- optional hooks ---------------------------------------------------------------------------------
 
 /// Bonded creation (World::install_bonds, specimen genesis): a bond between grains with user ids.
+/// The named state of a contact, field by field (state_fields.hpp): what the Python API's contact
+/// tables show. Every model of the project's list has it (python/bindings/world.cpp asserts it).
+template <class M>
+concept DescribesState = requires { M::state_fields(); };
+
 template <class M>
 concept BondedModel = requires(const typename M::Params& p, const ContactGeometry& g, std::uint32_t id) {
     { M::create_bonded(p, g, id, id) } -> std::same_as<typename M::State>;

@@ -14,6 +14,7 @@
 #include <string_view>
 
 #include "engine/contact_kinematics.hpp"
+#include "engine/models/state_fields.hpp"
 
 namespace creepdem {
 
@@ -50,6 +51,17 @@ struct LinearModel {
     static Params read(TableReader& table);
     static State create(const Params& p, const ContactGeometry& g);
     static ContactForce update(State& s, const ContactKinematics& k, double dt);
+    /// The named contact state, field by field (state_fields.hpp).
+    static std::array<StateField<State>, 6> state_fields() {
+        return {{
+            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
+            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
+            StateField<State>{"kn", "N/m", [](const State& s) { return s.kn; }},
+            StateField<State>{"ks", "N/m", [](const State& s) { return s.ks; }},
+            StateField<State>{"slip_energy", "J", [](const State& s) { return s.slip_energy; }},
+            StateField<State>{"dashpot_energy", "J", [](const State& s) { return s.dashpot_energy; }},
+        }};
+    }
 
     static bool persists(const State&) { return false; }  ///< never kept beyond the search range
     static double translational_stiffness(const State& s) { return s.kn + s.ks; }

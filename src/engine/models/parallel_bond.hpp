@@ -37,6 +37,7 @@
 #include "engine/crack.hpp"
 #include "engine/models/bond_failure.hpp"
 #include "engine/models/linear.hpp"
+#include "engine/models/state_fields.hpp"
 
 namespace creepdem {
 
@@ -94,6 +95,22 @@ struct ParallelBondModel {
     static Params read(TableReader& table);
     /// An unbonded contact (what the contact search creates): linear behaviour, bond constants set.
     static State create(const Params& p, const ContactGeometry& g);
+    /// The named contact state, field by field (state_fields.hpp).
+    static std::array<StateField<State>, 11> state_fields() {
+        return {{
+            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
+            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
+            StateField<State>{"bonded", "-", [](const State& s) { return s.bonded ? 1.0 : 0.0; }},
+            StateField<State>{"bond_fn", "N", [](const State& s) { return s.bond_fn; }},
+            StateField<State>{"bond_fs", "N", [](const State& s) { return s.bond_fs; }},
+            StateField<State>{"bond_moment", "N m", [](const State& s) { return s.bond_moment; }},
+            StateField<State>{"bond_radius", "m", [](const State& s) { return s.radius; }},
+            StateField<State>{"tensile_strength", "Pa", [](const State& s) { return s.tensile_strength; }},
+            StateField<State>{"cohesion", "Pa", [](const State& s) { return s.cohesion; }},
+            StateField<State>{"linear_fn", "N", [](const State& s) { return s.linear.fn; }},
+            StateField<State>{"linear_fs", "N", [](const State& s) { return s.linear.fs; }},
+        }};
+    }
     /// A bonded contact between grains with user ids id1, id2 (World::install_bonds).
     static State create_bonded(const Params& p, const ContactGeometry& g, std::uint32_t id1, std::uint32_t id2);
     /// Strengths of the bond between id1 and id2: normal deviates truncated to > 0, drawn from an Rng

@@ -46,6 +46,7 @@
 #include "engine/contact_kinematics.hpp"
 #include "engine/crack.hpp"
 #include "engine/models/bond_failure.hpp"
+#include "engine/models/state_fields.hpp"
 
 namespace creepdem {
 
@@ -94,6 +95,21 @@ struct SmoothJointModel {
     static Params read(TableReader& table);
     /// An unbonded joint (what the contact search creates through a contact rule).
     static State create(const Params& p, const ContactGeometry& g);
+    /// The named contact state, field by field (state_fields.hpp).
+    static std::array<StateField<State>, 10> state_fields() {
+        return {{
+            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
+            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
+            StateField<State>{"bonded", "-", [](const State& s) { return s.bonded ? 1.0 : 0.0; }},
+            StateField<State>{"joint_fn", "N", [](const State& s) { return s.joint_fn; }},
+            StateField<State>{"joint_fs", "N", [](const State& s) { return s.joint_fs; }},
+            StateField<State>{"joint_overlap", "m", [](const State& s) { return s.overlap; }},
+            StateField<State>{"joint_nx", "-", [](const State& s) { return s.jx; }},
+            StateField<State>{"joint_ny", "-", [](const State& s) { return s.jy; }},
+            StateField<State>{"tensile_strength", "Pa", [](const State& s) { return s.tensile_strength; }},
+            StateField<State>{"cohesion", "Pa", [](const State& s) { return s.cohesion; }},
+        }};
+    }
     /// A bonded joint (World::install_bonds): unbonded if the parameters have no strength.
     static State create_bonded(const Params& p, const ContactGeometry& g, std::uint32_t id1, std::uint32_t id2);
     static ContactForce update(State& s, const ContactKinematics& k, double dt);
