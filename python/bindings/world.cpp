@@ -5,6 +5,7 @@
 
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include "bindings.hpp"
 #include "core/error.hpp"
@@ -12,6 +13,7 @@
 #include "engine/models/contact_model.hpp"
 #include "engine/models/model_list.hpp"
 #include "engine/world.hpp"
+#include "record/world_pictures.hpp"
 #include "run/run_scenario.hpp"
 
 namespace creepdem::python {
@@ -237,6 +239,14 @@ void bind_world(py::module_& m) {
                             py::arg("boundary_work") = e.boundary_work, py::arg("total") = e.total());
         }, "The energy balance [J]; total is constant in exact arithmetic.");
     m.def("model_names", &model_names, "The contact models, in the order of the contacts' model index.");
+    m.def(
+        "write_pictures",
+        [](World& w, const std::filesystem::path& dir, const std::string& tag, const std::string& title) {
+            return write_world_pictures(w, dir, tag, title);
+        },
+        py::arg("world"), py::arg("dir"), py::arg("tag"), py::arg("title") = "",
+        "The specimen pictures `creepdem run` draws (docs/pictures.md): grains, bonds and cracks, force chains;\n"
+        "PNG files <tag>_*.png in dir; returns their names.");
 }
 
 }  // namespace creepdem::python

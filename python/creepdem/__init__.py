@@ -37,6 +37,7 @@ from ._creepdem import (  # noqa: F401  (the public names of the package)
     read_scenario,
     report_uniaxial,
     run_scenario,
+    write_pictures,
 )
 from ._toml import to_toml
 

@@ -38,3 +38,6 @@ def test_bond_and_creep_tables(tmp_path, specimen_dir):
     assert set(np.unique(walls["j"])) <= {test.top, test.bottom}
     with pytest.raises(creepdem.InputError, match="no contact model 'bond'"):
         world.contact_table("bond")
+    # The CLI's pictures of the same world, from Python.
+    files = creepdem.write_pictures(world, tmp_path / "pictures", "mid_run", "tiny rock at 0.1 % strain")
+    assert files and all((tmp_path / "pictures" / f).stat().st_size > 1000 for f in files)

@@ -35,6 +35,52 @@ SCRIPT = textwrap.dedent("""
 """)
 
 
+STAGE_SCRIPT = textwrap.dedent("""
+    import json, pathlib, sys
+    sys.path.insert(0, sys.argv[1])
+    sys.path.insert(0, sys.argv[2])
+    import creepdem
+    from conftest import tiny_rock
+    out = pathlib.Path(sys.argv[3])
+    sc = creepdem.scenario_from_dict(tiny_rock(out / "tiny.csv"))
+    test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=out / "run")
+    test.relax()
+    test.sample()
+    print("started", flush=True)
+    try:
+        test.strain_ramp(strain_rate=1e-6, max_strain=0.5, stop_fraction=0.0)  # would run for days
+        print("not interrupted", flush=True)
+    except KeyboardInterrupt:
+        creepdem.finish(test, status="stopped", results={"interrupted_at_step": test.world.step_count})
+        rows = len(test.history["step"])
+        print(f"interrupted {rows}", flush=True)
+""")
+
+
+def test_sigint_stops_a_stage_at_a_sample_and_the_outputs_are_complete(tmp_path):
+    script = tmp_path / "long_stage.py"
+    script.write_text(STAGE_SCRIPT)
+    package = os.environ.get("CREEPDEM_PYTHON_PATH",
+                             str(pathlib.Path(__file__).resolve().parents[2] / "build" / "release" / "python"))
+    here = str(pathlib.Path(__file__).resolve().parent)
+    child = subprocess.Popen([sys.executable, str(script), package, here, str(tmp_path)], stdout=subprocess.PIPE, text=True)
+    assert child.stdout.readline().strip() == "started"
+    time.sleep(1.0)
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=120)
+    assert child.returncode == 0
+    words = out.split()
+    assert words[0] == "interrupted", out
+    rows = int(words[1])
+    # history.csv holds every row sampled before the interrupt, summary.json says it stopped.
+    csv_rows = (tmp_path / "run" / "history.csv").read_text().strip().split("\n")
+    assert len(csv_rows) == rows + 1
+    import json
+    summary = json.loads((tmp_path / "run" / "summary.json").read_text())
+    assert summary["status"] == "stopped"
+    assert summary["results"]["interrupted_at_step"] == summary["steps"]
+
+
 def test_sigint_stops_run_at_a_step_boundary_and_the_world_goes_on(tmp_path):
     script = tmp_path / "long_run.py"
     script.write_text(SCRIPT)
