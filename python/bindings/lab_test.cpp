@@ -215,14 +215,27 @@ void bind_lab_test(py::module_& m) {
         .def(
             "strain_ramp",
             [](PyLabTest& t, double rate, std::uint64_t ramp_steps, double max_strain, double stop_fraction,
-               std::uint64_t max_steps) {
+               std::uint64_t max_steps, const py::object& on_sample) {
                 if (!(rate > 0.0)) throw InputError("strain_ramp: strain_rate: expected a positive rate [1/s]");
-                return released([&] { return strain_ramp(t.test(), {rate, ramp_steps, max_strain, stop_fraction, max_steps}); });
+                RampObserver observer;
+                if (!on_sample.is_none()) {
+                    observer = [&](const RampSample& s) {
+                        py::gil_scoped_acquire gil;
+                        on_sample(py::dict(py::arg("step") = s.world.step_count(), py::arg("axial_strain") = s.gauges.axial_strain,
+                                           py::arg("axial_stress") = s.gauges.axial_stress, py::arg("new_peak") = s.new_peak,
+                                           py::arg("peak_stress") = s.so_far.peak_stress,
+                                           py::arg("cracks") = s.world.crack_counts().total()));
+                    };
+                }
+                return released([&] {
+                    return strain_ramp(t.test(), {rate, ramp_steps, max_strain, stop_fraction, max_steps}, observer);
+                });
             },
             py::arg("strain_rate"), py::arg("ramp_steps") = 2000, py::arg("max_strain") = 0.05, py::arg("stop_fraction") = 0.7,
-            py::arg("max_steps") = 0,
+            py::arg("max_steps") = 0, py::arg("on_sample") = py::none(),
             "Platens approach at strain_rate [1/s] until the stress falls below stop_fraction x peak after the peak\n"
-            "(0: never), max_strain, or max_steps (0: no limit).")
+            "(0: never), max_strain, or max_steps (0: no limit). on_sample(dict) is called at each history sample of the\n"
+            "ramp with step, axial_strain, axial_stress [Pa], new_peak, peak_stress [Pa], cracks (test.world is live).")
         .def(
             "stress_hold",
             [](PyLabTest& t, double stress, double duration, double servo_relaxation, double servo_max_velocity,

@@ -27,8 +27,13 @@ def test_uniaxial_composed_in_python_matches_the_cli_byte_for_byte(tmp_path, spe
     relaxed = test.relax(unbalanced_ratio=1e-3, max_steps=20000)
     assert relaxed.stop == creepdem.RelaxStop.EQUILIBRIUM
     test.sample()
-    ramp = test.strain_ramp(strain_rate=0.5, ramp_steps=2000, max_strain=0.004, stop_fraction=0.7)
+    seen = []  # an observer sees every sample of the ramp and changes nothing (the bytes below)
+    ramp = test.strain_ramp(strain_rate=0.5, ramp_steps=2000, max_strain=0.004, stop_fraction=0.7,
+                            on_sample=lambda sample: seen.append(sample))
     assert ramp.stop == creepdem.RampStop.MAX_STRAIN
+    # One call per sample of the loop; the ramp's closing row (after the stop) is not observed.
+    assert len(seen) == ramp.last_row - ramp.first_row - 1
+    assert seen[-1]["axial_strain"] >= 0.004 and max(s["axial_stress"] for s in seen) == ramp.peak_stress
     test.snapshot()
     p = sc.protocol
     results = creepdem.report_uniaxial(test, sc, relaxed, ramp, p["strain_rate"], p["imbalance_warning"])
