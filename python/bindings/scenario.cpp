@@ -93,15 +93,7 @@ void bind_scenario(py::module_& m) {
         .def_property(
             "vtk", [](const Scenario& s) { return s.output.vtk; }, [](Scenario& s, bool on) { s.output.vtk = on; },
             "[output] vtk: write ParaView snapshots")
-        .def_property_readonly("kind", [](const Scenario& s) {
-            return std::visit([](const auto& p) -> std::string {
-                using P = std::decay_t<decltype(p)>;
-                if constexpr (std::is_same_v<P, SettleProtocolDef>) return "settle";
-                else if constexpr (std::is_same_v<P, UniaxialProtocolDef>) return "uniaxial";
-                else if constexpr (std::is_same_v<P, BrazilianProtocolDef>) return "brazilian";
-                else return "creep";
-            }, s.protocol);
-        }, "[protocol] kind")
+        .def_property_readonly("kind", [](const Scenario& s) { return protocol_dict(s)["kind"]; }, "[protocol] kind")
         .def_property_readonly("protocol", &protocol_dict,
                                "The [protocol] table as read (defaults filled in): a dict, SI units.")
         .def("__repr__", [](const Scenario& s) { return "<creepdem.Scenario '" + s.name + "' from " + s.file + ">"; });

@@ -140,6 +140,11 @@ void reset_gauges(RockWorld& rock) {
     rock.w0 = mean_x(p, rock.right) - mean_x(p, rock.left);
 }
 
+double axial_stress(const RockWorld& rock) {
+    const auto walls = rock.world.walls();
+    return 0.5 * (walls[rock.top].force.y + -walls[rock.bottom].force.y) / rock.area;
+}
+
 RockGauges read_gauges(const RockWorld& rock) {
     const auto walls = rock.world.walls();
     const double gap = walls[rock.top].p0.y - walls[rock.bottom].p0.y;

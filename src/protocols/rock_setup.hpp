@@ -50,6 +50,9 @@ struct RockGauges {
     double bottom_force;    ///< [N], > 0 in compression
 };
 RockGauges read_gauges(const RockWorld& rock);
+/// The axial stress alone (mean platen force / section) [Pa]: what read_gauges reports, without the
+/// lateral gauge's means over the side grains (cheap enough for a per-step stop test).
+double axial_stress(const RockWorld& rock);
 /// Sets the references (H0, W0) to the current state (after relaxation).
 void reset_gauges(RockWorld& rock);
 

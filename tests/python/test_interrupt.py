@@ -35,6 +35,12 @@ SCRIPT = textwrap.dedent("""
 """)
 
 
+def package_dir():
+    """Where the child finds the package: the build ctest names, else this checkout's release build."""
+    return os.environ.get("CREEPDEM_PYTHON_PATH",
+                          str(pathlib.Path(__file__).resolve().parents[2] / "build" / "release" / "python"))
+
+
 STAGE_SCRIPT = textwrap.dedent("""
     import json, pathlib, sys
     sys.path.insert(0, sys.argv[1])
@@ -60,8 +66,7 @@ STAGE_SCRIPT = textwrap.dedent("""
 def test_sigint_stops_a_stage_at_a_sample_and_the_outputs_are_complete(tmp_path):
     script = tmp_path / "long_stage.py"
     script.write_text(STAGE_SCRIPT)
-    package = os.environ.get("CREEPDEM_PYTHON_PATH",
-                             str(pathlib.Path(__file__).resolve().parents[2] / "build" / "release" / "python"))
+    package = package_dir()
     here = str(pathlib.Path(__file__).resolve().parent)
     child = subprocess.Popen([sys.executable, str(script), package, here, str(tmp_path)], stdout=subprocess.PIPE, text=True)
     assert child.stdout.readline().strip() == "started"
@@ -84,8 +89,7 @@ def test_sigint_stops_a_stage_at_a_sample_and_the_outputs_are_complete(tmp_path)
 def test_sigint_stops_run_at_a_step_boundary_and_the_world_goes_on(tmp_path):
     script = tmp_path / "long_run.py"
     script.write_text(SCRIPT)
-    package = os.environ.get("CREEPDEM_PYTHON_PATH",
-                             str(pathlib.Path(__file__).resolve().parents[2] / "build" / "release" / "python"))
+    package = package_dir()
     child = subprocess.Popen([sys.executable, str(script), package], stdout=subprocess.PIPE, text=True)
     assert child.stdout.readline().strip() == "started"
     time.sleep(1.0)

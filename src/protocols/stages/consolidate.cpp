@@ -19,10 +19,7 @@ ConsolidateResult consolidate(LabTest& test, const Consolidate& stage) {
     while (true) {
         const std::uint64_t k = world.step_count() - start;
         if (k >= stage.max_steps) { r.stop = ConsolidateStop::StepLimit; break; }
-        const double dt = world.timestep();
-        const double v = servo_velocity(stage.stress, walls[rock.top].force.y / rock.area, rock.area,
-                                        world.wall_stiffness(rock.top, World::WallContacts::loaded), dt, stage.servo);
-        walls[rock.top].velocity = {0.0, -v};  // closing = moving down
+        test.servo_top_platen(stage.stress, stage.servo);
         test.step();
         if ((k + 1) % every != 0) continue;
         const RockGauges g = test.sample();

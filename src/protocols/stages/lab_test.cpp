@@ -110,6 +110,15 @@ void LabTest::step() {
     w.step();
 }
 
+void LabTest::servo_top_platen(double stress, const ServoSettings& servo) {
+    World& w = rock_.world;
+    const double dt = w.timestep();
+    Wall& top = w.walls()[rock_.top];
+    const double v = servo_velocity(stress, top.force.y / rock_.area, rock_.area,
+                                    w.wall_stiffness(rock_.top, World::WallContacts::loaded), dt, servo);
+    top.velocity = {0.0, -v};  // closing = moving down
+}
+
 void LabTest::sample_if_new() {
     if (history().num_rows() == 0 || last_.step != rock_.world.step_count()) sample();
 }

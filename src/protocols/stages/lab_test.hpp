@@ -65,6 +65,9 @@ public:
 
     /// One step of the world; with a confinement, the side walls' servo first.
     void step();
+    /// Sets the top platen's velocity by the servo law (engine/servo.hpp) towards an axial stress [Pa]
+    /// on it; call before step().
+    void servo_top_platen(double stress, const ServoSettings& servo);
     /// Holds `c` from the next step on (the rock needs its side walls: add_confining_walls).
     void set_confinement(const Confinement& c);
     [[nodiscard]] const std::optional<Confinement>& confinement() const { return confinement_; }

@@ -11,7 +11,7 @@ StrainHoldResult strain_hold(LabTest& test, const StrainHold& stage) {
     const std::uint64_t every = test.settings().history_every;
     StrainHoldResult r;
     r.first_row = test.last_row();
-    r.stress_at_start = read_gauges(rock).axial_stress;
+    r.stress_at_start = axial_stress(rock);
     const std::uint64_t start = world.step_count();
     const double t_start = world.time(), t_end = t_start + stage.duration / test.settings().time_scale;
     while (world.time() < t_end) {

@@ -67,10 +67,7 @@ StressHoldResult stress_hold(LabTest& test, const StressHold& stage) {
             r.stop = HoldStop::StepLimit;
             break;
         }
-        const double dt = world.timestep();
-        const double v = servo_velocity(stage.stress, walls[rock.top].force.y / rock.area, rock.area,
-                                        world.wall_stiffness(rock.top, World::WallContacts::loaded), dt, stage.servo);
-        walls[rock.top].velocity = {0.0, -v};  // closing = moving down
+        test.servo_top_platen(stage.stress, stage.servo);
         test.step();
         if (++n % every != 0) continue;
         const double rate = trailing_rate(t, e, 2 * w + 1);  // per physical second, before this sample

@@ -13,8 +13,8 @@ UnloadResult unload(LabTest& test, const Unload& stage) {
     r.first_row = test.last_row();
     const std::uint64_t start = world.step_count();
     const double v = stage.strain_rate * rock.h0 / 2.0;
-    const double stress_at_start = read_gauges(rock).axial_stress;
-    while (read_gauges(rock).axial_stress > stage.to_stress) {
+    const double stress_at_start = axial_stress(rock);
+    while (axial_stress(rock) > stage.to_stress) {
         const std::uint64_t k = world.step_count() - start;
         if (stage.max_steps && k >= stage.max_steps) { r.stop = UnloadStop::StepLimit; break; }
         walls[rock.bottom].velocity = {0.0, -v};
