@@ -1,6 +1,6 @@
 # The floors, lowest first (docs/dev/architecture.md). A floor links only floors listed before it:
 # PUBLIC where its headers include theirs, PRIVATE where only its sources do.
-creepdem_add_floor(core      PUBLIC fmt::fmt)
+creepdem_add_floor(core      PUBLIC fmt::fmt cereal::cereal)
 creepdem_add_floor(io        PUBLIC creepdem_core nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 creepdem_add_floor(render    PUBLIC creepdem_core PRIVATE PkgConfig::CAIRO)
 creepdem_add_floor(analytic  PUBLIC creepdem_core Eigen3::Eigen PRIVATE creepdem_io)

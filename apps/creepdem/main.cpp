@@ -1,5 +1,5 @@
 // creepdem command-line entry point: parse, run the chosen sub-command, map errors to exit codes
-// (0 ok, 1 simulation failure, 2 input error).
+// (0 ok, 1 simulation failure, 2 input error, 130 interrupted with the state saved).
 
 #include <cstdio>
 #include <exception>
@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 int main(int argc, char** argv) {
     using namespace creepdem;
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
     cli::register_analytic(app, action);
     cli::register_analytic_study(app, action);
     cli::register_run(app, action);
+    cli::register_resume(app, action);
     cli::register_bench(app, action);
     cli::register_fit(app, action);
     cli::register_compare(app, action);
@@ -36,6 +38,10 @@ int main(int argc, char** argv) {
     }
     try {
         return action ? action() : kExitOk;
+    } catch (const Interrupted& e) {
+        std::fprintf(stderr, "creepdem: interrupted at step %llu; the state is saved (summary.json says how to continue)\n",
+                     e.step);
+        return kExitInterrupted;
     } catch (const InputError& e) {
         std::fprintf(stderr, "creepdem: error: %s\n", e.what());
         return kExitInputError;

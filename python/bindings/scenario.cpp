@@ -98,10 +98,12 @@ void bind_scenario(py::module_& m) {
                                "The [protocol] table as read (defaults filled in): a dict, SI units.")
         .def("__repr__", [](const Scenario& s) { return "<creepdem.Scenario '" + s.name + "' from " + s.file + ">"; });
 
-    m.def("read_scenario", &read_scenario, py::arg("path"),
-          "Reads and checks a scenario file; raises InputError naming the file, line, key and what was expected.");
+    m.def("read_scenario", &read_scenario, py::arg("path"), py::arg("overrides") = std::vector<std::string>{},
+          "Reads and checks a scenario file; raises InputError naming the file, line, key and what was expected. "
+          "`overrides`: 'dotted.key=value' strings applied first, as `creepdem run --set` does.");
     m.def("parse_scenario", &parse_scenario, py::arg("text"), py::arg("file") = "<text>",
-          "Reads a scenario from TOML text; `file` names it in error messages.");
+          py::arg("overrides") = std::vector<std::string>{},
+          "Reads a scenario from TOML text; `file` names it in error messages; `overrides` as in read_scenario.");
     m.def(
         "run_scenario",
         [](Scenario sc, std::optional<std::filesystem::path> out_dir, std::optional<int> threads,

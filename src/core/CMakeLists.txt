@@ -1,4 +1,5 @@
 target_sources(creepdem_core PRIVATE
   error.cpp
   atomic_file.cpp
+  interrupt.cpp
 )

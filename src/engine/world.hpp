@@ -29,6 +29,11 @@
 #include "engine/particles.hpp"
 #include "engine/wall.hpp"
 
+namespace cereal {
+class BinaryOutputArchive;
+class BinaryInputArchive;
+}  // namespace cereal
+
 namespace creepdem {
 
 struct WorldSettings {
@@ -171,6 +176,15 @@ public:
     void log_pending_cracks();
     CrackCounts crack_counts() const { return crack_counts_; }
 
+    // ---- checkpoints (engine/world_state.inl, docs/checkpoints.md) ----------------------------
+    /// Writes everything the world needs to continue bit for bit: settings, particles, walls, every
+    /// contact's state, the search and force-slot bookkeeping, clock, energies and the crack log. Not
+    /// the contact rule (a std::function: the set-up code that made this world makes it again) nor
+    /// the thread count (results do not depend on it).
+    void save_state(cereal::BinaryOutputArchive& archive) const;
+    /// Reads what save_state wrote over this world, which keeps its contact rule and thread count.
+    void load_state(cereal::BinaryInputArchive& archive);
+
     template <class M>
     ContactTable<M>& ball_table() { return std::get<ContactTable<M>>(ball_tables_); }
     template <class M>
@@ -186,6 +200,8 @@ private:
     template <class... M> struct TablesFor<std::tuple<M...>> { using type = TablesOf<M...>; };
     using Tables = typename TablesFor<Models>::type;
 
+    template <class Archive>
+    void state_fields(Archive& archive);
     void search_contacts();
     void build_slots();  // force slots and per-particle gather lists for the current tables
     template <class M>

@@ -4,6 +4,7 @@
 //   world_search.inl   contact search, force slots, bonds
 //   world_step.inl     forces, crack log, law of motion, walls, timestep
 //   world_queries.inl  counts, energies, unbalanced force, contact views
+//   world_state.inl    checkpoints: the whole state saved and loaded
 // world.cpp instantiates them once for ModelList; only code that builds a World over another model
 // list (a test's toy model) includes this header.
 
@@ -18,6 +19,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "core/archive.hpp"
 #include "core/error.hpp"
 #include "engine/deterministic_sum.hpp"
 #include "engine/parallel.hpp"
@@ -27,3 +29,4 @@
 #include "engine/world_search.inl"
 #include "engine/world_step.inl"
 #include "engine/world_queries.inl"
+#include "engine/world_state.inl"

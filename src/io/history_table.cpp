@@ -60,6 +60,15 @@ void HistoryTable::add_row(std::span<const double> values) {
     for (std::size_t c = 0; c < values.size(); ++c) columns_[c].push_back(values[c]);
 }
 
+void HistoryTable::replace_rows(std::vector<std::vector<double>> columns) {
+    if (columns.size() != names_.size()) throw std::invalid_argument("HistoryTable::replace_rows: wrong column count");
+    for (const auto& c : columns)
+        if (c.size() != columns.front().size()) throw std::invalid_argument("HistoryTable::replace_rows: ragged columns");
+    columns_ = std::move(columns);
+    body_.clear();
+    formatted_rows_ = 0;
+}
+
 void HistoryTable::set_precision(int significant_digits) {
     if (significant_digits < 1 || significant_digits > 17) {
         throw std::invalid_argument(fmt::format("HistoryTable::set_precision: {} digits, expected 1..17",

@@ -37,6 +37,9 @@ public:
     void add_row(std::span<const double> values);
     void add_row(std::initializer_list<double> values) { add_row(std::span<const double>(values.begin(), values.size())); }
 
+    /// Replaces every row by `columns` (columns[c][row], one vector per column, all of one length):
+    /// a run resumed from a checkpoint takes back its history. Throws std::invalid_argument otherwise.
+    void replace_rows(std::vector<std::vector<double>> columns);
     /// Significant digits of every number in the CSV text, 1..17 (17 round-trips any double).
     void set_precision(int significant_digits);
     [[nodiscard]] int precision() const { return precision_; }

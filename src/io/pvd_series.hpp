@@ -25,6 +25,8 @@ public:
     void add(double time, std::filesystem::path file);
 
     [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+    /// Replaces the list (a run resumed from a checkpoint takes back its series).
+    void replace_entries(std::vector<Entry> entries) { entries_ = std::move(entries); }
     [[nodiscard]] std::size_t size() const { return entries_.size(); }
 
     /// The .pvd XML: times with 17 significant digits (exact), file paths with '/' separators.

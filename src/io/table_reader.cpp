@@ -43,10 +43,17 @@ std::string Range::describe() const {
 TableReader::TableReader(const toml::table& table, std::string file, std::string path)
     : table_(&table), file_(std::move(file)), path_(std::move(path)) {}
 
+namespace {
+// A value given on the command line (apply_overrides) carries the override as its source path.
+std::string located(const toml::source_region& src, const std::string& file) {
+    if (src.path && src.path->starts_with("--set ")) return *src.path;
+    if (src.begin.line > 0) return fmt::format("{}:{}:{}", file, src.begin.line, src.begin.column);
+    return file;
+}
+}  // namespace
+
 std::string TableReader::where(const toml::node* node) const {
-    const auto& src = node ? node->source() : table_->source();
-    if (src.begin.line > 0) return fmt::format("{}:{}:{}", file_, src.begin.line, src.begin.column);
-    return file_;
+    return located(node ? node->source() : table_->source(), file_);
 }
 
 std::string TableReader::key_name(std::string_view key) const {
@@ -202,8 +209,52 @@ void TableReader::finish() const {
         if (read_.count(key)) continue;
         std::string allowed = allowed_.empty() ? "none" : fmt::format("{}", fmt::join(allowed_, ", "));
         const auto& src = k.source();
-        const std::string at = src.begin.line > 0 ? fmt::format("{}:{}:{}", file_, src.begin.line, src.begin.column) : where(&v);
+        const std::string at = src.begin.line > 0 && !(v.source().path && v.source().path->starts_with("--set "))
+                                   ? located(src, file_) : where(&v);
         throw InputError(fmt::format("{}: {}: unknown key; allowed keys here: {}", at, key_name(key), allowed));
+    }
+}
+
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides) {
+    for (const std::string& o : overrides) {
+        const std::string where = "--set " + o;
+        const auto eq = o.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw InputError(fmt::format("{}: expected KEY=VALUE with a dotted key, e.g. contacts.bond.tensile_strength=25e6", where));
+        const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
+        std::vector<std::string> parts;
+        for (std::size_t at = 0;;) {
+            const auto dot = key.find('.', at);
+            parts.push_back(key.substr(at, dot == std::string::npos ? std::string::npos : dot - at));
+            if (dot == std::string::npos) break;
+            at = dot + 1;
+        }
+        for (const auto& p : parts)
+            if (p.empty()) throw InputError(fmt::format("{}: the key '{}' has an empty part", where, key));
+        // The value as TOML (a number, a quoted string, an array, true/false); a bare word is a string.
+        toml::table parsed;
+        try {
+            parsed = toml::parse("value = " + text, where);
+        } catch (const toml::parse_error&) {
+            try {
+                parsed = toml::parse("value = \"" + text + "\"", where);
+            } catch (const toml::parse_error& e) {
+                throw InputError(fmt::format("{}: the value is not TOML: {}", where, e.description()));
+            }
+        }
+        toml::table* table = &root;
+        for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
+            toml::node* next = table->get(parts[k]);
+            if (!next) {
+                table->insert(parts[k], toml::table{});
+                next = table->get(parts[k]);
+            }
+            table = next->as_table();
+            if (!table)
+                throw InputError(fmt::format("{}: '{}' is not a table in the scenario", where,
+                                             fmt::join(parts.begin(), parts.begin() + static_cast<std::ptrdiff_t>(k) + 1, ".")));
+        }
+        table->insert_or_assign(parts.back(), std::move(*parsed.get("value")));
     }
 }
 

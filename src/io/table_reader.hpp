@@ -90,6 +90,11 @@ private:
     std::set<std::string> allowed_;  // keys asked for, present or not (for the error message)
 };
 
+/// Applies command-line overrides "dotted.key=VALUE" (VALUE in TOML; a bare word is a string) to a
+/// parsed file: tables are made as needed, a value is replaced. The values' locations name their
+/// override, so the readers' errors say "--set KEY=VALUE: ..." (docs/scenario.md, "Overrides").
+void apply_overrides(toml::table& root, const std::vector<std::string>& overrides);
+
 /// Parses TOML text; syntax errors become InputError with file:line:column.
 toml::table parse_toml(const std::string& text, const std::string& file);
 

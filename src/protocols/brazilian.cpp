@@ -59,7 +59,7 @@ int run_brazilian(const Scenario& sc, const Specimen& rectangle, const RecorderO
         test.sample();
         test.snapshot();
         relaxed = relax(test, {p.relax_ratio, p.relax_max_steps});
-        if (options.pictures) write_world_pictures(world, options.dir / "pictures", "initial", sc.name + ": initial disc");
+        if (test.pictures()) write_world_pictures(world, options.dir / "pictures", "initial", sc.name + ": initial disc");
         test.sample();
         ramp = strain_ramp(test, {p.strain_rate, p.ramp_steps, p.max_strain, p.stop_fraction, p.max_steps});
     } catch (const SimulationError& e) {

@@ -36,13 +36,16 @@ public:
           test_(rock_, sc, options, CreepHistory::columns({"strain_rate"}), {sc.output.history_every, 0, k_}) {}
 
     int run() {
+        // What the composition keeps beside the stages, for a resumed run (stages/lab_test.hpp).
+        test_.keep(ref_x_);
+        test_.keep(ref_y_);
         try {
             test_.sample();
             test_.snapshot();
             relax_steps_ = relax(test_, {p_.relax_ratio, p_.relax_max_steps}).steps;
             ref_x_ = world_.particles().x;
             ref_y_ = world_.particles().y;
-            if (options_.pictures) write_world_pictures(world_, options_.dir / "pictures", "initial", sc_.name + ": initial");
+            if (test_.pictures()) write_world_pictures(world_, options_.dir / "pictures", "initial", sc_.name + ": initial");
             if (p_.confining_stress > 0.0) consolidation_steps_ = consolidate(test_, {p_.confining_stress}).steps;
             test_.sample();
             double total = 0.0, done = 0.0;
@@ -57,8 +60,9 @@ public:
                 if (r.stop == HoldStop::StepLimit) outcome_.stop = CreepStop::MaxSteps;
                 if (r.failure) outcome_.fail(*r.failure);
                 test_.snapshot();
-                write_stage_pictures(world_, options_, sc_.name, r.record, outcome_.stop == CreepStop::Failure,
-                                     test_.physical_time(), PictureReference{ref_x_, ref_y_});
+                if (!test_.replaying())
+                    write_stage_pictures(world_, options_, sc_.name, r.record, outcome_.stop == CreepStop::Failure,
+                                         test_.physical_time(), PictureReference{ref_x_, ref_y_});
                 if (!outcome_.running()) break;
             }
         } catch (const SimulationError& e) {

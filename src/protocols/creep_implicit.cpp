@@ -47,6 +47,9 @@ public:
     }
 
     int run() {
+        // What the composition keeps beside the stages, for a resumed run (stages/lab_test.hpp).
+        test_.keep(ref_x_);
+        test_.keep(ref_y_);
         try {
             test_.sample();
             test_.snapshot();
@@ -55,8 +58,9 @@ public:
             world_.set_time(0.0);
             ref_x_ = world_.particles().x;
             ref_y_ = world_.particles().y;
-            if (options_.pictures) write_world_pictures(world_, options_.dir / "pictures", "initial", sc_.name + ": initial");
+            if (test_.pictures()) write_world_pictures(world_, options_.dir / "pictures", "initial", sc_.name + ": initial");
             creep_.emplace(test_, solver_settings(p_));
+            test_.keep(*creep_);
             test_.sample();
             double done = 0.0;
             for (const CreepStageDef& s : p_.stages) {
@@ -66,8 +70,9 @@ public:
                 const PhysicalTimeHoldResult& st = stages_.back();
                 if (st.failure) outcome_.fail(*st.failure);
                 test_.snapshot();
-                write_stage_pictures(world_, options_, sc_.name, st.record, !outcome_.running(), creep_->time(),
-                                     PictureReference{ref_x_, ref_y_});
+                if (!test_.replaying())
+                    write_stage_pictures(world_, options_, sc_.name, st.record, !outcome_.running(), creep_->time(),
+                                         PictureReference{ref_x_, ref_y_});
                 if (!outcome_.running()) break;
             }
         } catch (const SimulationError& e) {

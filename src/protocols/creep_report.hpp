@@ -61,6 +61,13 @@ struct CreepFailure {
     bool by_creep() const { return kind != CreepFailureKind::ServoLost; }
 };
 
+template <class Archive>
+void serialize(Archive& a, CreepFailure& f) {
+    raw(a, f.kind);
+    a(f.reason);
+    raw_all(a, f.stage, f.time);
+}
+
 enum class CreepStop { AllStagesDone, MaxSteps, Failure };
 
 struct CreepOutcome {
@@ -72,6 +79,12 @@ struct CreepOutcome {
         failure = std::move(f);
     }
 };
+
+template <class Archive>
+void serialize(Archive& a, CreepOutcome& o) {
+    raw(a, o.stop);
+    a(o.failure);
+}
 
 /// summary.json's "stop_reason": "all stages done", "max_steps" or "creep failure".
 std::string_view stop_reason_text(CreepStop stop);

@@ -92,6 +92,27 @@ public:
         return it == copies_.end() ? nullptr : &*it;
     }
 
+    /// Checkpoints: the copies with their worlds (loaded over copies of `like`, which has the contact rule).
+    void save(OutArchive& a) const {
+        std::uint64_t n = copies_.size();
+        raw_all(a, highest_threshold_, next_rung_, n);
+        for (const Copy& c : copies_) {
+            raw_all(a, c.cracks, c.stress);
+            c.world.save_state(a);
+        }
+    }
+    void load(InArchive& a, const World& like) {
+        std::uint64_t n = 0;
+        raw_all(a, highest_threshold_, next_rung_, n);
+        copies_.clear();
+        for (std::uint64_t k = 0; k < n; ++k) {
+            Copy c{0, 0.0, like};
+            raw_all(a, c.cracks, c.stress);
+            c.world.load_state(a);
+            copies_.push_back(std::move(c));
+        }
+    }
+
 private:
     double highest_threshold_;
     std::size_t next_rung_ = 1;
@@ -205,6 +226,26 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     CrackInitiationCopies initiation(bonds);
     const std::vector<PictureSegment> flaw_lines = flaw_picture_segments(sc.flaws);
     std::vector<double> ref_x, ref_y;
+    // What the composition keeps beside the stages, for a resumed run (stages/lab_test.hpp).
+    test.keep(ref_x);
+    test.keep(ref_y);
+    test.keep(
+        [&](OutArchive& a) {
+            bool peak = at_peak.has_value();
+            a(peak);
+            if (peak) at_peak->save_state(a);
+            initiation.save(a);
+        },
+        [&](InArchive& a) {
+            bool peak = false;
+            a(peak);
+            at_peak.reset();
+            if (peak) {
+                at_peak.emplace(world);
+                at_peak->load_state(a);
+            }
+            initiation.load(a, world);
+        });
     try {
         // 1. Relax with the platens held: the locked-in genesis stress redistributes without side walls.
         test.sample();
@@ -212,7 +253,7 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
         relaxed = relax(test, {p.relax_ratio, p.relax_max_steps});
         ref_x = world.particles().x;
         ref_y = world.particles().y;
-        if (options.pictures) {
+        if (test.pictures()) {
             write_world_pictures(world, options.dir / "pictures", "initial", sc.name + ": initial", nullptr, flaw_lines);
         }
         if (p.confining_stress > 0.0) consolidation_steps = consolidate(test, {p.confining_stress}).steps;  // triaxial

@@ -4,4 +4,5 @@ target_sources(creepdem_record PRIVATE
   run_recorder.cpp
   world_snapshot.cpp
   world_pictures.cpp
+  checkpoint_file.cpp
 )

@@ -49,6 +49,48 @@ void RunRecorder::snapshot(const World& world) {
     walls_pvd_.write(options_.dir / "walls.pvd");
 }
 
+void RunRecorder::save_state(OutArchive& a) const {
+    std::vector<std::vector<double>> columns;
+    for (std::size_t c = 0; c < history_.num_columns(); ++c) {
+        const auto col = history_.column(c);
+        columns.emplace_back(col.begin(), col.end());
+    }
+    a(history_.column_names());
+    for (auto& c : columns) raw_vector(a, c);
+    std::uint64_t snapshots = snapshots_;
+    a(snapshots);
+    for (const PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_}) {
+        std::uint64_t n = s->size();
+        a(n);
+        for (const auto& e : s->entries()) a(e.time, e.file.generic_string());
+    }
+}
+
+void RunRecorder::load_state(InArchive& a) {
+    std::vector<std::string> names;
+    a(names);
+    if (names != history_.column_names()) throw cereal::Exception("checkpoint: the history has other columns");
+    std::vector<std::vector<double>> columns(names.size());
+    for (auto& c : columns) raw_vector(a, c);
+    history_.replace_rows(std::move(columns));
+    std::uint64_t snapshots = 0;
+    a(snapshots);
+    snapshots_ = snapshots;
+    for (PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_}) {
+        std::uint64_t n = 0;
+        a(n);
+        std::vector<PvdSeries::Entry> entries(n);
+        for (auto& e : entries) {
+            std::string file;
+            a(e.time, file);
+            e.file = file;
+        }
+        s->replace_entries(std::move(entries));
+    }
+}
+
+void RunRecorder::flush_history() { flusher_.flush(history_, options_.dir / "history.csv"); }
+
 void RunRecorder::progress(double fraction, const std::string& text) {
     if (progress_) progress_->update(fraction, text);
 }
@@ -66,6 +108,7 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
     s["status"] = status;
     if (!message.empty()) s["message"] = message;
     s["scenario"] = input_file_record(scenario_.file, scenario_.text);
+    if (!scenario_.overrides.empty()) s["overrides"] = scenario_.overrides;
     s["particles"] = world.particles().size();
     s["walls"] = world.walls().size();
     s["contacts"] = world.active_contact_count();

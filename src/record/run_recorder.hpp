@@ -8,16 +8,19 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/archive.hpp"
 #include "engine/world.hpp"
 #include "io/history_table.hpp"
 #include "io/periodic_flusher.hpp"
 #include "io/progress.hpp"
 #include "io/pvd_series.hpp"
+#include "record/checkpoint_file.hpp"
 #include "scenario/scenario.hpp"
 
 namespace creepdem {
@@ -28,6 +31,10 @@ struct RecorderOptions {
     bool vtk = true;
     bool progress = true;
     bool pictures = true;  ///< PNG specimen pictures (cairo) at the protocol's key moments
+    /// Checkpoints of the test (docs/checkpoints.md); none when absent (the Python API's default).
+    std::optional<CheckpointPolicy> checkpoint;
+    /// The state a resumed run continues from (the checkpoint's, after its run header).
+    std::shared_ptr<const std::string> resume;
 };
 
 class RunRecorder {
@@ -43,10 +50,16 @@ public:
     /// Progress as a fraction in [0, 1] with a short text ("step 1200, t = 0.01 s").
     void progress(double fraction, const std::string& text);
 
-    /// Writes history.csv, the .pvd files and summary.json. `status` is "completed", "stopped" or
-    /// "failed"; `results` is the protocol's own part of the summary.
+    /// Writes history.csv, the .pvd files and summary.json. `status` is "completed", "stopped",
+    /// "interrupted" or "failed"; `results` is the protocol's own part of the summary.
     void finish(const World& world, const std::string& status, const nlohmann::json& results,
                 const std::string& message = {});
+
+    /// Checkpoints: the history rows, the snapshot count and the .pvd series.
+    void save_state(OutArchive& archive) const;
+    void load_state(InArchive& archive);
+    /// Writes history.csv now (before a stop).
+    void flush_history();
 
     const HistoryTable& history() const { return history_; }
     const std::filesystem::path& dir() const { return options_.dir; }

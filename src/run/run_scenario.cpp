@@ -7,9 +7,11 @@
 #include "protocols/creep.hpp"
 #include "protocols/settle.hpp"
 #include "protocols/uniaxial.hpp"
-#include "specimen/specimen_cache.hpp"
 #include "record/run_recorder.hpp"
+#include "run/resume.hpp"
+#include "run/run_header.hpp"
 #include "specimen/random_placement.hpp"
+#include "specimen/specimen_cache.hpp"
 
 namespace creepdem {
 
@@ -22,24 +24,44 @@ World build_world(const Scenario& s) {
     return world;
 }
 
+namespace {
+
+int run_test(const Scenario& scenario, const Specimen& specimen, const RecorderOptions& options) {
+    if (std::holds_alternative<CreepProtocolDef>(scenario.protocol)) return run_creep(scenario, specimen, options);
+    if (std::holds_alternative<BrazilianProtocolDef>(scenario.protocol)) return run_brazilian(scenario, specimen, options);
+    return run_uniaxial(scenario, specimen, options);
+}
+
+}  // namespace
+
 int run_scenario(Scenario scenario, const RunOverrides& overrides) {
     if (overrides.out_dir) scenario.output.dir = *overrides.out_dir;
     if (overrides.threads) scenario.world.threads = *overrides.threads;
+    if (overrides.checkpoint_every) scenario.output.checkpoint_every = *overrides.checkpoint_every;
     if (overrides.max_steps) {
         std::visit([&](auto& p) {
             p.max_steps = p.max_steps == 0 ? *overrides.max_steps : std::min(p.max_steps, *overrides.max_steps);
         }, scenario.protocol);
     }
     RecorderOptions options{scenario.output.dir, scenario.output.flush_seconds, scenario.output.vtk, overrides.progress,
-                           overrides.pictures};
-    if (scenario.specimen) {
-        const Specimen specimen = obtain_specimen(*scenario.specimen, scenario.world.threads, overrides.progress);
-        if (std::holds_alternative<CreepProtocolDef>(scenario.protocol)) return run_creep(scenario, specimen, options);
-        if (std::holds_alternative<BrazilianProtocolDef>(scenario.protocol)) return run_brazilian(scenario, specimen, options);
-        return run_uniaxial(scenario, specimen, options);
+                            overrides.pictures, std::nullopt, overrides.resume};
+    if (!scenario.specimen) {
+        World world = build_world(scenario);
+        return run_settle(scenario, world, options);
     }
-    World world = build_world(scenario);
-    return run_settle(scenario, world, options);
+    const Specimen specimen = overrides.specimen ? *overrides.specimen
+                                                 : obtain_specimen(*scenario.specimen, scenario.world.threads, overrides.progress);
+    // Tests on a specimen save themselves (docs/checkpoints.md): periodically, and when interrupted.
+    const std::filesystem::path checkpoint = checkpoint_path(scenario.output.dir);
+    RunHeader header{scenario.file, scenario.text, scenario.overrides, overrides.max_steps.value_or(0), overrides.pictures,
+                     specimen};
+    options.checkpoint = CheckpointPolicy{checkpoint, scenario.output.checkpoint_every, scenario_identity(scenario),
+                                          checkpoint_layout(), to_bytes(header)};
+    const int code = run_test(scenario, specimen, options);
+    // A run that ended has nothing to continue: its checkpoint goes (an interrupted one keeps it).
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint, ignored);
+    return code;
 }
 
 }  // namespace creepdem

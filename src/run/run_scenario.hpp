@@ -3,9 +3,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "scenario/scenario.hpp"
+#include "specimen/specimen.hpp"
 
 namespace creepdem {
 
@@ -15,6 +18,10 @@ struct RunOverrides {
     std::optional<std::uint64_t> max_steps;         ///< caps the run (quick looks, CLI tests)
     bool progress = true;
     bool pictures = true;
+    std::optional<double> checkpoint_every;         ///< replaces [output].checkpoint_every [s]
+    /// Set by resume_run (run/resume.hpp): the checkpoint's test state and the specimen it was made from.
+    std::shared_ptr<const std::string> resume;
+    std::shared_ptr<const Specimen> specimen;
 };
 
 /// Builds the world described by the scenario (walls, particles, contact models).

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/fnv1a.hpp"
 #include "io/text_file.hpp"
 #include "io/table_reader.hpp"
 
@@ -239,17 +240,20 @@ void read_output(TableReader& t, Scenario& s) {
     o.snapshot_every = static_cast<std::uint64_t>(t.integer_or("snapshot_every", 0, 0, INT64_MAX));
     o.vtk = t.boolean_or("vtk", true);
     o.flush_seconds = t.number_or("flush_seconds", 10.0, Range::positive());
+    o.checkpoint_every = t.number_or("checkpoint_every", o.checkpoint_every, Range::non_negative());
     t.finish();
 }
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
-    const toml::table root_table = parse_toml(text, file);
+Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
+    toml::table root_table = parse_toml(text, file);
+    apply_overrides(root_table, overrides);
     TableReader root(root_table, file, "");
     Scenario s;
     s.file = file;
     s.text = text;
+    s.overrides = overrides;
     s.name = root.string_or("name", std::filesystem::path(file).stem().string());
     if (s.name.empty() || s.name.find_first_of("/\\") != std::string::npos) {
         root.fail("name", "must be a non-empty name without slashes");
@@ -305,8 +309,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
     return s;
 }
 
-Scenario read_scenario(const std::filesystem::path& file) {
-    return parse_scenario(read_text_file(file), file.string());
+Scenario read_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+    return parse_scenario(read_text_file(file), file.string(), overrides);
+}
+
+std::uint64_t scenario_identity(const Scenario& s) {
+    std::uint64_t h = fnv1a_64(s.text);
+    for (const std::string& o : s.overrides) h = fnv1a_64("\n--set " + o, h);
+    return h;
 }
 
 }  // namespace creepdem

@@ -118,11 +118,15 @@ struct OutputDef {
     std::uint64_t snapshot_every = 0;    ///< steps between VTK snapshots; 0 = first and last only
     bool vtk = true;
     double flush_seconds = 10.0;         ///< wall-clock interval for rewriting history.csv [s]
+    /// Wall-clock seconds between checkpoints of a test on a specimen (docs/checkpoints.md); 0 = only
+    /// when interrupted.
+    double checkpoint_every = 600.0;
 };
 
 struct Scenario {
     std::string file;                    ///< path as given
     std::string text;                    ///< the file's own text (copied into summary.json)
+    std::vector<std::string> overrides;  ///< command-line "key=value" overrides applied to it, in order
     std::string name;
     std::uint64_t seed = 1;
     WorldSettings world;
@@ -139,9 +143,15 @@ struct Scenario {
     OutputDef output;
 };
 
-/// Reads and validates a scenario file. Throws InputError (file:line:col, key, what was expected).
-Scenario read_scenario(const std::filesystem::path& file);
-/// The same from text (tests); `file` is only used in messages.
-Scenario parse_scenario(const std::string& text, const std::string& file);
+/// Reads and validates a scenario file, with command-line overrides ("contacts.bond.tensile_strength=25e6",
+/// docs/scenario.md "Overrides") applied before. Throws InputError (file:line:col or the override, key,
+/// what was expected).
+Scenario read_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+/// The same from text (tests, resumed runs); `file` is only used in messages.
+Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides = {});
+
+/// What identifies a run's input: FNV-1a of the scenario text and its overrides. A checkpoint continues
+/// only the run of the same identity.
+std::uint64_t scenario_identity(const Scenario& scenario);
 
 }  // namespace creepdem

@@ -19,4 +19,5 @@ creepdem_add_tests(creepdem_tests_engine_physics physics
   test_fire.cpp
   test_parallel_bond_world.cpp
   test_smooth_joint_world.cpp
+  test_world_state.cpp
 )

@@ -6,17 +6,32 @@
 
 namespace creepdem {
 
+namespace {
+
+struct ConsolidateLoop {
+    std::uint64_t start = 0;  // the world's step count at the stage's start
+    ConsolidateResult r;
+};
+
+}  // namespace
+
 ConsolidateResult consolidate(LabTest& test, const Consolidate& stage) {
+    if (auto done = test.replayed_result<ConsolidateResult>()) return *done;
     RockWorld& rock = test.rock();
     World& world = rock.world;
-    test.set_confinement({stage.stress, stage.servo});
     std::span<Wall> walls = world.walls();
-    walls[rock.bottom].velocity = {0.0, 0.0};
     const std::uint64_t every = test.settings().history_every;
-    ConsolidateResult r;
-    r.first_row = test.last_row();
-    const std::uint64_t start = world.step_count();
+    ConsolidateLoop loop;
+    if (!test.resumed(loop)) {
+        test.set_confinement({stage.stress, stage.servo});
+        walls[rock.bottom].velocity = {0.0, 0.0};
+        loop.r.first_row = test.last_row();
+        loop.start = world.step_count();
+    }
+    ConsolidateResult& r = loop.r;
+    const std::uint64_t start = loop.start;
     while (true) {
+        test.step_boundary(loop);
         const std::uint64_t k = world.step_count() - start;
         if (k >= stage.max_steps) { r.stop = ConsolidateStop::StepLimit; break; }
         test.servo_top_platen(stage.stress, stage.servo);
@@ -38,7 +53,7 @@ ConsolidateResult consolidate(LabTest& test, const Consolidate& stage) {
     r.lateral_stress = test.lateral_stress();
     reset_gauges(rock);
     r.last_row = test.last_row();
-    return r;
+    return test.completed(r);
 }
 
 }  // namespace creepdem

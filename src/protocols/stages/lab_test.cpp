@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/seconds_clock.hpp"
 
 namespace creepdem {
 
@@ -28,9 +32,101 @@ LabTest::LabTest(RockWorld& rock, const Scenario& scenario, RecorderOptions opti
             values_.push_back(0.0);
         }
     }
+    last_checkpoint_s_ = steady_seconds();
+    if (options_.resume) {
+        // The stages' journal and the index of the one that was running; the rest is restored by it.
+        std::string state;
+        std::uint64_t running = 0;
+        std::istringstream in(*options_.resume, std::ios::binary);
+        InArchive a(in);
+        a(journal_, running, state);
+        resume_stage_ = running;
+        resume_ = std::make_shared<const std::string>(std::move(state));
+    }
+}
+
+// ---- checkpoints ---------------------------------------------------------------------------------
+
+template <class Archive>
+void LabTest::fields(Archive& a) {
+    RockWorld& r = rock_;
+    raw_all(a, r.bottom, r.top, r.bonds, r.creep_contacts, r.group2_grains, r.flaw_removed_grains, r.flaw_joint_contacts);
+    raw_vector(a, r.left);
+    raw_vector(a, r.right);
+    raw_all(a, r.left_wall, r.right_wall, r.h0, r.w0, r.area);
+    raw_vector(a, values_);
+    raw_all(a, last_, stage_, target_, clock_held_, held_time_, progress_first_, progress_width_, confinement_);
+}
+
+void LabTest::keep(std::function<void(OutArchive&)> save, std::function<void(InArchive&)> load) {
+    kept_.push_back({std::move(save), std::move(load)});
+}
+
+bool LabTest::checkpoint_due() {
+    const double every = options_.checkpoint->every_seconds;
+    // One clock read (~20 ns) per boundary: a step of the smallest specimen costs 1000x more, and a
+    // creep step in physical time, which may be the only boundary in minutes, is never skipped.
+    return every > 0.0 && steady_seconds() - last_checkpoint_s_ >= every;
+}
+
+void LabTest::write_checkpoint(const std::string& stage_state) {
+    std::ostringstream out(std::ios::binary);
+    {
+        OutArchive a(out);
+        rock_.world.save_state(a);
+        fields(a);
+        recorder_.save_state(a);
+        std::uint64_t kept = kept_.size();
+        a(kept);
+        for (const Kept& k : kept_) k.save(a);
+        a(stage_state);
+    }
+    std::ostringstream test(std::ios::binary);
+    {
+        OutArchive a(test);
+        std::uint64_t running = journal_.size();
+        a(journal_, running, std::move(out).str());
+    }
+    std::ostringstream file(std::ios::binary);
+    {
+        OutArchive a(file);
+        a(options_.checkpoint->run_header, std::move(test).str());
+    }
+    write_checkpoint_file(options_.checkpoint->file, {options_.checkpoint->layout, options_.checkpoint->scenario_hash},
+                          std::move(file).str());
+    last_checkpoint_s_ = steady_seconds();
+}
+
+std::string LabTest::restore(const std::string& state) {
+    std::istringstream in(state, std::ios::binary);
+    InArchive a(in);
+    rock_.world.load_state(a);
+    fields(a);
+    recorder_.load_state(a);
+    std::uint64_t kept = 0;
+    a(kept);
+    if (kept != kept_.size())
+        throw InputError(fmt::format("checkpoint: it keeps {} objects of the test, this test {}", kept, kept_.size()));
+    for (const Kept& k : kept_) k.load(a);
+    std::string stage_state;
+    a(stage_state);
+    return stage_state;
+}
+
+void LabTest::stop_here() {
+    const std::uint64_t step = rock_.world.step_count();
+    const std::string dir = options_.dir.string();
+    recorder_.snapshot(rock_.world);
+    recorder_.finish(rock_.world, "interrupted",
+                     {{"checkpoint", options_.checkpoint->file.filename().string()},
+                      {"resume", fmt::format("creepdem resume {}", dir)}},
+                     fmt::format("stopped by a signal at step {}; the state is saved: continue with  creepdem resume {}",
+                                 step, dir));
+    throw Interrupted{step};
 }
 
 RockGauges LabTest::sample() {
+    if (replaying()) return last_.gauges;  // the checkpoint's stage restores the history
     const RockGauges g = read_gauges(rock_);
     const auto cracks = rock_.world.crack_counts();
     const double t = physical_time();
@@ -120,10 +216,12 @@ void LabTest::servo_top_platen(double stress, const ServoSettings& servo) {
 }
 
 void LabTest::sample_if_new() {
+    if (replaying()) return;
     if (history().num_rows() == 0 || last_.step != rock_.world.step_count()) sample();
 }
 
 void LabTest::progress(double stage_fraction, const std::string& text) {
+    if (replaying()) return;
     recorder_.progress(std::clamp(progress_first_ + progress_width_ * stage_fraction, 0.0, 1.0), text);
 }
 

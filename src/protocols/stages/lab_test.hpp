@@ -9,17 +9,28 @@
 // multi-stage creep tests are compositions of them; a new test (a Brazilian disc, a load-unload
 // cycle) is another composition and needs no new stage.
 //
+// Checkpoints (docs/checkpoints.md): every stage begins with replayed_result() and resumed(), calls
+// step_boundary() with its loop state at each step boundary and ends with completed(). A resumed test
+// runs its composition again from the top: the stages that had completed return their recorded
+// results at once (nothing is written while replaying), and the stage that was running restores the
+// whole test -- the world, the rock's gauges, this test, the history, the objects the composition
+// keep()s -- and its own loop state, then continues: the run goes on bit for bit as if never stopped.
+//
 // History columns are named. Gauges (gauge_names()) are read from the rock at each sample; any other
 // name is a stage value, which a stage sets (e.g. "strain_rate" by the stress hold) and which is 0
 // until one does.
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "core/archive.hpp"
+#include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "engine/servo.hpp"
 #include "protocols/rock_setup.hpp"
 #include "record/run_recorder.hpp"
@@ -78,7 +89,9 @@ public:
     RockGauges sample();
     /// One history row unless the last one was taken at this step.
     void sample_if_new();
-    void snapshot() { recorder_.snapshot(rock_.world); }
+    void snapshot() {
+        if (!replaying()) recorder_.snapshot(rock_.world);
+    }
     /// Progress of the running stage in [0, 1], mapped into the span set_progress_span gave it.
     void progress(double stage_fraction, const std::string& text);
     /// The part [first, first + width] of the whole test's progress that the next stages cover.
@@ -99,6 +112,35 @@ public:
     [[nodiscard]] double physical_time() const;
     /// The physical-time creep solver keeps its own clock (the world's stands still in its solves).
     void hold_clock(double physical_time);
+
+    // ---- checkpoints (see the top of this file) --------------------------------------------
+    /// At a stage's start: the result of a stage that had completed before the checkpoint this test
+    /// resumes from (stages in order), or nothing.
+    template <class Result>
+    std::optional<Result> replayed_result();
+    /// At a stage's end: keeps its result for the checkpoints, and returns it.
+    template <class Result>
+    Result completed(Result result);
+    /// At a stage's start, after replayed_result() gave nothing: when this stage is the one the
+    /// checkpoint was written in, restores the whole test and the stage's loop `state`; returns whether
+    /// it did (else the stage starts afresh).
+    template <class State>
+    bool resumed(State& state);
+    /// A step boundary of a stage whose loop `state` (with the world and this test) is all it needs to
+    /// go on: writes a checkpoint when one is due; on an interrupt request writes one, the outputs so
+    /// far and summary.json ("interrupted"), then throws Interrupted.
+    template <class State>
+    void step_boundary(const State& state);
+    /// Whether the stages are being skipped to the checkpoint's (nothing is sampled or written then).
+    [[nodiscard]] bool replaying() const { return resume_ != nullptr; }
+    /// Whether the composition should draw its pictures now (they are wanted, and not replaying).
+    [[nodiscard]] bool pictures() const { return options_.pictures && !replaying(); }
+    /// An object of the composition that checkpoints keep (saved with the test, restored with it):
+    /// serialized with its serialize(), or as bytes when trivially copyable. Keep objects before the
+    /// first stage, or at least in the same order in every run.
+    template <class T>
+    void keep(T& object);
+    void keep(std::function<void(OutArchive&)> save, std::function<void(InArchive&)> load);
 
     [[nodiscard]] const std::string& name() const { return name_; }  ///< the scenario's
     [[nodiscard]] RockWorld& rock() { return rock_; }
@@ -137,6 +179,65 @@ private:
     double progress_first_ = 0.0, progress_width_ = 1.0;
     std::function<void()> interrupt_check_;
     std::optional<Confinement> confinement_;
+
+    // Checkpoints.
+    struct Kept {
+        std::function<void(OutArchive&)> save;
+        std::function<void(InArchive&)> load;
+    };
+    template <class Archive>
+    void fields(Archive& a);
+    void write_checkpoint(const std::string& stage_state);
+    std::string restore(const std::string& state);  // returns the stage's state bytes
+    [[noreturn]] void stop_here();
+    bool checkpoint_due();
+    std::vector<std::string> journal_;      // results of the completed stages, in order
+    std::size_t journal_next_ = 0;          // the next stage's index
+    std::shared_ptr<const std::string> resume_;  // the test state to restore, until a stage restores it
+    std::size_t resume_stage_ = 0;          // the index of the stage that was running
+    std::vector<Kept> kept_;
+    double last_checkpoint_s_ = 0.0;
 };
+
+template <class Result>
+std::optional<Result> LabTest::replayed_result() {
+    if (!resume_ || journal_next_ >= resume_stage_) return std::nullopt;
+    Result r{};
+    from_bytes(journal_[journal_next_++], r);
+    return r;
+}
+
+template <class Result>
+Result LabTest::completed(Result result) {
+    CREEPDEM_ASSERT(!replaying());
+    journal_.resize(journal_next_);
+    journal_.push_back(to_bytes(result));
+    journal_next_ = journal_.size();
+    return result;
+}
+
+template <class State>
+bool LabTest::resumed(State& state) {
+    if (!resume_) return false;
+    CREEPDEM_ASSERT(journal_next_ == resume_stage_);
+    from_bytes(restore(*resume_), state);
+    resume_.reset();
+    return true;
+}
+
+template <class State>
+void LabTest::step_boundary(const State& state) {
+    if (!options_.checkpoint) return;
+    const bool stop = interrupt_requested();
+    if (!stop && !checkpoint_due()) return;
+    write_checkpoint(to_bytes(state));
+    if (stop) stop_here();
+}
+
+template <class T>
+void LabTest::keep(T& object) {
+    keep([&object](OutArchive& a) { if constexpr (RawBytes<T>) raw(a, object); else a(object); },
+         [&object](InArchive& a) { if constexpr (RawBytes<T>) raw(a, object); else a(object); });
+}
 
 }  // namespace creepdem

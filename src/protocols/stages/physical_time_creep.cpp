@@ -175,12 +175,16 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
 
 // Creep steps to the end of the stage (see the top of this file): step control by the viscous-rate
 // indicator, bond failures located in time, cascades with the clock frozen.
-void PhysicalTimeCreep::creep_steps(PhysicalTimeHoldResult& st, const FirePlaten& creep_platen) {
-    double h = h_min_, h_previous = 0.0;
-    bool have_previous = false;
-    std::vector<ViscousSample> previous_before;
-    AssemblyPositions previous_positions;
+void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
+    PhysicalTimeHoldResult& st = loop.st;
+    const FirePlaten& creep_platen = loop.platen;
+    double& h = loop.h;
+    double& h_previous = loop.h_previous;
+    bool& have_previous = loop.have_previous;
+    std::vector<ViscousSample>& previous_before = loop.previous_before;
+    AssemblyPositions& previous_positions = loop.previous_positions;
     while (running(st) && t_ < st.t_end * (1.0 - 1e-12)) {
+        test_.step_boundary(loop);
         h = std::min(h, st.t_end - t_);
         const World backup = world_;
         const std::vector<ViscousSample> before = viscous_displacements(world_);
@@ -279,7 +283,20 @@ void PhysicalTimeCreep::creep_steps(PhysicalTimeHoldResult& st, const FirePlaten
 
 
 PhysicalTimeHoldResult PhysicalTimeCreep::hold(double stress, double duration) {
-    PhysicalTimeHoldResult st;
+    if (auto done = test_.replayed_result<PhysicalTimeHoldResult>()) return *done;
+    CreepLoop loop;
+    if (!test_.resumed(loop)) start_hold(loop, stress, duration);
+    creep_steps(loop);
+    PhysicalTimeHoldResult& st = loop.st;
+    st.record.last_row = test_.last_row();
+    st.record.cracks_after = world_.crack_counts().total();
+    last_stress_ = stress;
+    return test_.completed(st);
+}
+
+// The hold up to its first creep step: its limits, the load change, the creep steps' platen.
+void PhysicalTimeCreep::start_hold(CreepLoop& loop, double stress, double duration) {
+    PhysicalTimeHoldResult& st = loop.st;
     test_.begin_load_stage(stress);
     st.record.index = static_cast<std::size_t>(test_.stage_number());
     st.record.stress = stress;
@@ -312,16 +329,11 @@ PhysicalTimeHoldResult PhysicalTimeCreep::hold(double stress, double duration) {
     // once per elastic transit time.
     if (held.axial_strain > 0.0 && held.axial_stress > 0.0)
         axial_stiffness_ = held.axial_stress * rock().area / (held.axial_strain * rock().h0);
-    FirePlaten creep_platen = st.platen;
-    creep_platen.axial_stiffness = axial_stiffness_;
-    creep_platen.base_wall = rock().bottom;
-    creep_platen.coarse_interval = coarse_interval_;
-    creep_steps(st, creep_platen);
-
-    st.record.last_row = test_.last_row();
-    st.record.cracks_after = world_.crack_counts().total();
-    last_stress_ = stress;
-    return st;
+    loop.platen = st.platen;
+    loop.platen.axial_stiffness = axial_stiffness_;
+    loop.platen.base_wall = rock().bottom;
+    loop.platen.coarse_interval = coarse_interval_;
+    loop.h = h_min_;
 }
 
 

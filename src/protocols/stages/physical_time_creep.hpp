@@ -56,6 +56,22 @@ struct PhysicalTimeHoldResult {
     double from_stress = 0.0, increment = 0.0;       ///< the load change [Pa]
 };
 
+template <class Archive>
+void serialize(Archive& a, PhysicalTimeHoldResult& r) {
+    raw_all(a, r.stop, r.record);
+    a(r.failure);
+    raw_all(a, r.steps, r.rejected, r.cycles, r.load_cycles, r.cascade_cycles, r.events, r.location_solves, r.load_events,
+            r.load_location_solves);
+    a(r.platen);
+    raw_all(a, r.t_end, r.h_max, r.t_event, r.from_stress, r.increment);
+}
+
+template <class Archive>
+void serialize(Archive& a, AssemblyPositions& p) {
+    a(p.x, p.y, p.theta);
+    raw(a, p.platen_y);
+}
+
 class PhysicalTimeCreep {
 public:
     /// After relaxation. Checks that the problem is quasi-static (the shortest viscous time >= 100 x the
@@ -74,6 +90,10 @@ public:
     /// Every bond-failure event: stage, physical_time_s, bonds_broken, in_cascade.
     [[nodiscard]] const nlohmann::json& events() const { return events_; }
 
+    /// Checkpoints (LabTest::keep): the clock, the counters, the set-up and the last load's predictor.
+    template <class Archive>
+    void serialize(Archive& a);
+
 private:
     // Why a solve sequence (a cascade, the load ramp) could not go on.
     struct Trouble {
@@ -90,7 +110,24 @@ private:
     std::optional<Trouble> cascade(PhysicalTimeHoldResult& st, const FirePlaten& platen);
     FirePlaten platen_at(const PhysicalTimeHoldResult& st, double fraction) const;
     std::uint64_t ramp_load(PhysicalTimeHoldResult& st);
-    void creep_steps(PhysicalTimeHoldResult& st, const FirePlaten& creep_platen);
+    // What the creep steps carry from one to the next (a checkpoint saves it).
+    struct CreepLoop {
+        PhysicalTimeHoldResult st;
+        FirePlaten platen;             // the creep steps' platen
+        double h = 0.0, h_previous = 0.0;
+        bool have_previous = false;
+        std::vector<ViscousSample> previous_before;
+        AssemblyPositions previous_positions;
+        template <class Archive>
+        void serialize(Archive& a) {
+            a(st, platen);
+            raw_all(a, h, h_previous, have_previous);
+            raw_vector(a, previous_before);
+            a(previous_positions);
+        }
+    };
+    void start_hold(CreepLoop& loop, double stress, double duration);
+    void creep_steps(CreepLoop& loop);
 
     LabTest& test_;
     World& world_;
@@ -108,5 +145,16 @@ private:
     double load_increment_ = 0.0;
     nlohmann::json events_ = nlohmann::json::array();
 };
+
+template <class Archive>
+void PhysicalTimeCreep::serialize(Archive& a) {
+    raw_all(a, s_, t_, target_, last_stress_, h_used_, rejected_total_, cycles_step_, total_cycles_, tau_min_, t_wave_,
+            dt_explicit_, h_min_, collapse_y_, axial_stiffness_, coarse_interval_, fs_, fs_creep_, load_increment_);
+    a(load_from_, load_to_);
+    std::vector<std::uint8_t> events;  // CBOR: every double exactly
+    if constexpr (!Archive::is_loading::value) events = nlohmann::json::to_cbor(events_);
+    raw_vector(a, events);
+    if constexpr (Archive::is_loading::value) events_ = nlohmann::json::from_cbor(events);
+}
 
 }  // namespace creepdem

@@ -7,17 +7,33 @@
 
 namespace creepdem {
 
+namespace {
+
+// What the ramp's loop carries from step to step (a checkpoint saves it).
+struct RampLoop {
+    std::uint64_t start = 0;  // the world's step count at the stage's start
+    StrainRampResult r;
+};
+
+}  // namespace
+
 StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampObserver& observer) {
+    if (auto done = test.replayed_result<StrainRampResult>()) return *done;
     RockWorld& rock = test.rock();
     World& world = rock.world;
     std::span<Wall> walls = world.walls();  // stable: no wall is added during a stage
     const std::uint64_t every = test.settings().history_every;
     const std::uint64_t snapshot_every = test.settings().snapshot_every;
-    StrainRampResult r;
-    r.first_row = test.last_row();
-    const std::uint64_t start = world.step_count();
+    RampLoop loop;
+    if (!test.resumed(loop)) {
+        loop.r.first_row = test.last_row();
+        loop.start = world.step_count();
+    }
+    StrainRampResult& r = loop.r;
+    const std::uint64_t start = loop.start;
     const double v = stage.strain_rate * rock.h0 / 2.0;
     while (true) {
+        test.step_boundary(loop);
         const std::uint64_t k = world.step_count() - start;
         if (stage.max_steps && k >= stage.max_steps) { r.stop = RampStop::StepLimit; break; }
         const double ramp =
@@ -56,7 +72,7 @@ StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampO
     r.steps = world.step_count() - start;
     test.sample();
     r.last_row = test.last_row();
-    return r;
+    return test.completed(r);
 }
 
 }  // namespace creepdem

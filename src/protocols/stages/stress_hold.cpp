@@ -30,39 +30,66 @@ double trailing_rate(std::span<const double> t, std::span<const double> e, std::
     return den > 0.0 ? num / den : 0.0;
 }
 
+// What the hold's loop carries from step to step (a checkpoint saves it).
+struct HoldLoop {
+    StressHoldResult r;
+    std::vector<double> t, e, cracks;  // the stage's samples, from the row before it: time, strain, cracks
+    std::size_t held_sample = 0;
+    double t_start = 0.0;              // the world's time at the start [s]
+    double min_rate = std::numeric_limits<double>::infinity();
+    std::size_t bad_servo = 0, fast_samples = 0, cracks_when_fast = 0;
+    std::uint64_t n = 0;               // steps of the stage
+
+    template <class Archive>
+    void serialize(Archive& a) {
+        a(r, t, e, cracks);
+        raw_all(a, held_sample, t_start, min_rate, bad_servo, fast_samples, cracks_when_fast, n);
+    }
+};
+
 }  // namespace
 
 StressHoldResult stress_hold(LabTest& test, const StressHold& stage) {
+    if (auto done = test.replayed_result<StressHoldResult>()) return *done;
     RockWorld& rock = test.rock();
     World& world = rock.world;
     const std::size_t w = stage.rate_window;
     const std::uint64_t every = test.settings().history_every;
     const double k = test.settings().time_scale;
     std::span<Wall> walls = world.walls();
-    walls[rock.bottom].velocity = {0.0, 0.0};
-    test.begin_load_stage(stage.stress);
-    StressHoldResult r;
+    HoldLoop loop;
+    if (!test.resumed(loop)) {
+        walls[rock.bottom].velocity = {0.0, 0.0};
+        test.begin_load_stage(stage.stress);
+        CreepStageRecord& st = loop.r.record;
+        st.index = static_cast<std::size_t>(test.stage_number());
+        st.stress = stage.stress;
+        st.duration = stage.duration;
+        st.first_row = test.last_row();
+        st.cracks_before = world.crack_counts().total();
+        st.start_time = test.physical_time();
+        const LabTest::LastSample& before = test.last_sample();
+        loop.t = {before.physical_time};
+        loop.e = {before.gauges.axial_strain};
+        loop.cracks = {static_cast<double>(before.cracks)};
+        loop.t_start = world.time();
+    }
+    StressHoldResult& r = loop.r;
     CreepStageRecord& st = r.record;
-    st.index = static_cast<std::size_t>(test.stage_number());
-    st.stress = stage.stress;
-    st.duration = stage.duration;
-    st.first_row = test.last_row();
-    st.cracks_before = world.crack_counts().total();
-    st.start_time = test.physical_time();
     auto fail = [&](CreepFailureKind kind, std::string reason) {
         r.stop = HoldStop::Failure;
         r.failure = CreepFailure{kind, std::move(reason), test.stage_number(), test.physical_time()};
     };
-    // The stage's samples, from the row before it: time, strain, cracks.
-    const LabTest::LastSample& before = test.last_sample();
-    std::vector<double> t = {before.physical_time}, e = {before.gauges.axial_strain},
-                        cracks = {static_cast<double>(before.cracks)};
-    std::size_t held_sample = 0;
-    const double t_start = world.time(), t_end = t_start + stage.duration / k;
-    double min_rate = std::numeric_limits<double>::infinity();
-    std::size_t bad_servo = 0, fast_samples = 0, cracks_when_fast = 0;
-    std::uint64_t n = 0;
+    std::vector<double>& t = loop.t;
+    std::vector<double>& e = loop.e;
+    std::vector<double>& cracks = loop.cracks;
+    std::size_t& held_sample = loop.held_sample;
+    const double t_start = loop.t_start, t_end = t_start + stage.duration / k;
+    double& min_rate = loop.min_rate;
+    std::size_t &bad_servo = loop.bad_servo, &fast_samples = loop.fast_samples, &cracks_when_fast = loop.cracks_when_fast;
+    std::uint64_t& n = loop.n;
     while (world.time() < t_end && r.stop == HoldStop::Done) {
+        test.step_boundary(loop);
         if (stage.stop_at_world_step && world.step_count() >= stage.stop_at_world_step) {
             r.stop = HoldStop::StepLimit;
             break;
@@ -114,7 +141,7 @@ StressHoldResult stress_hold(LabTest& test, const StressHold& stage) {
     st.last_row = test.last_row();
     st.cracks_after = world.crack_counts().total();
     if (!st.held) st.held_row = st.first_row;
-    return r;
+    return test.completed(r);
 }
 
 }  // namespace creepdem

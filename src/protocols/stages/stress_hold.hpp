@@ -38,6 +38,12 @@ struct StressHoldResult {
     std::optional<CreepFailure> failure; ///< when stop == Failure
 };
 
+template <class Archive>
+void serialize(Archive& a, StressHoldResult& r) {
+    raw_all(a, r.stop, r.record);
+    a(r.failure);
+}
+
 /// Runs one load stage (LabTest::begin_load_stage is called here).
 StressHoldResult stress_hold(LabTest& test, const StressHold& stage);
 

@@ -4,17 +4,34 @@
 
 namespace creepdem {
 
+namespace {
+
+struct UnloadLoop {
+    std::uint64_t start = 0;      // the world's step count at the stage's start
+    double stress_at_start = 0.0; // [Pa]
+    UnloadResult r;
+};
+
+}  // namespace
+
 UnloadResult unload(LabTest& test, const Unload& stage) {
+    if (auto done = test.replayed_result<UnloadResult>()) return *done;
     RockWorld& rock = test.rock();
     World& world = rock.world;
     std::span<Wall> walls = world.walls();
     const std::uint64_t every = test.settings().history_every;
-    UnloadResult r;
-    r.first_row = test.last_row();
-    const std::uint64_t start = world.step_count();
+    UnloadLoop loop;
+    if (!test.resumed(loop)) {
+        loop.r.first_row = test.last_row();
+        loop.start = world.step_count();
+        loop.stress_at_start = axial_stress(rock);
+    }
+    UnloadResult& r = loop.r;
+    const std::uint64_t start = loop.start;
     const double v = stage.strain_rate * rock.h0 / 2.0;
-    const double stress_at_start = axial_stress(rock);
+    const double stress_at_start = loop.stress_at_start;
     while (axial_stress(rock) > stage.to_stress) {
+        test.step_boundary(loop);
         const std::uint64_t k = world.step_count() - start;
         if (stage.max_steps && k >= stage.max_steps) { r.stop = UnloadStop::StepLimit; break; }
         walls[rock.bottom].velocity = {0.0, -v};
@@ -33,7 +50,7 @@ UnloadResult unload(LabTest& test, const Unload& stage) {
     r.stress_at_end = test.last_sample().gauges.axial_stress;
     r.strain_at_end = test.last_sample().gauges.axial_strain;
     r.last_row = test.last_row();
-    return r;
+    return test.completed(r);
 }
 
 }  // namespace creepdem

@@ -1,0 +1,25 @@
+#pragma once
+// Clean interrupts (docs/checkpoints.md): SIGINT and SIGTERM ask a run to stop at its next step
+// boundary, where it writes a checkpoint and its outputs so far; a second signal exits at once
+// (every output file is written atomically, so only complete files are left).
+
+namespace creepdem {
+
+/// Exit code of a run stopped by a signal, after it saved its state: 128 + SIGINT (the shell's).
+inline constexpr int kExitInterrupted = 130;
+
+/// Installs the handlers of SIGINT and SIGTERM (the command-line program does, once).
+void install_interrupt_handlers();
+/// Whether a stop was asked for (a signal, or request_interrupt).
+[[nodiscard]] bool interrupt_requested();
+/// Asks for a stop as a signal does (tests, the Python API).
+void request_interrupt();
+/// Forgets a request (a sweep runs its next point).
+void clear_interrupt();
+
+/// Thrown at the step boundary where a run stopped on request, after its checkpoint and outputs.
+struct Interrupted {
+    unsigned long long step = 0;  ///< the world's step count there
+};
+
+}  // namespace creepdem

@@ -1,0 +1,249 @@
+// Checkpoints as a user meets them (docs/checkpoints.md): a run stopped by SIGINT at a random moment,
+// or killed by SIGKILL after periodic checkpoints, and then `creepdem resume`d, leaves history.csv,
+// cracks.csv and the summary's results byte-identical to those of the same run uninterrupted -- for
+// the uniaxial test and both creep solvers. A checkpoint that is truncated, corrupt, of another format
+// or build, or whose scenario does not match, is refused with exit 2 and a message that says which.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "scratch_dir.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+}
+
+void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+struct Exit {
+    int code = -1;           // exit status, or 128 + signal
+    std::string err;
+    double seconds = 0.0;
+};
+
+// Runs creepdem with `args` (in `dir`); sends `signal` after `delay_s` when given.
+Exit creepdem(const std::vector<std::string>& args, const fs::path& dir, int signal = 0, double delay_s = 0.0) {
+    const fs::path err = dir / "stderr.txt";
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = fork();
+    if (pid == 0) {
+        if (chdir(dir.c_str()) != 0) _exit(99);
+        const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        dup2(fd, 2);
+        const int null = open("/dev/null", O_WRONLY);
+        dup2(null, 1);
+        std::vector<char*> argv{const_cast<char*>(CREEPDEM_BINARY)};
+        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+        argv.push_back(nullptr);
+        execv(CREEPDEM_BINARY, argv.data());
+        _exit(98);
+    }
+    if (signal) {
+        usleep(static_cast<useconds_t>(delay_s * 1e6));
+        kill(pid, signal);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    Exit e;
+    e.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    e.err = slurp(err);
+    e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return e;
+}
+
+// The tiny bonded specimen (10 mm x 20 mm, ~400 grains) with Table 7's contacts; `extra` goes into [contacts].
+std::string head(const std::string& name, const std::string& extra) {
+    return "name = \"" + name + R"("
+[simulation]
+timestep = "auto"
+threads = 1
+seed = 5
+[specimen]
+file = "tiny.csv"
+[specimen.genesis]
+width = 0.01
+height = 0.02
+effective_modulus = 1.45e9
+stiffness_ratio = 1.5
+[contacts]
+bond_gap_tolerance = 1e-6
+)" + extra + R"([contacts.ball_ball]
+model = "linear"
+effective_modulus = 1.45e9
+stiffness_ratio = 1.5
+friction = 0.5
+[contacts.ball_wall]
+model = "linear"
+effective_modulus = 1.45e9
+stiffness_ratio = 1.5
+friction = 0.0
+[contacts.bond]
+model = "parallel_bond"
+effective_modulus = 1.45e9
+stiffness_ratio = 1.5
+friction = 0.5
+bond_effective_modulus = 1.45e9
+bond_stiffness_ratio = 1.5
+tensile_strength = 30e6
+cohesion = 11e6
+friction_angle_deg = 30.0
+)";
+}
+
+std::string creep_table(double viscosity_divisor) {
+    return "[contacts.creep]\nmodel = \"burgers\"\nkelvin_modulus = 0.1e9\nkelvin_viscosity = " +
+           std::to_string(2.16e11 / viscosity_divisor) + "\nmaxwell_modulus = 0.1e9\nmaxwell_viscosity = " +
+           std::to_string(2.16e12 / viscosity_divisor) + "\nfriction = 0.5\n";
+}
+
+std::string uniaxial() {
+    return head("ucs_tiny", "") + "[protocol]\nkind = \"uniaxial\"\nstrain_rate = 2.0\nstop_fraction = 0.9\n"
+                                  "[output]\nhistory_every = 100\n";
+}
+
+std::string creep_explicit() {
+    return head("creep_explicit_tiny", "creep_group_radius = 0.48e-3\n") + creep_table(1e7) +
+           "[protocol]\nkind = \"creep\"\nstresses = [4e6, 8e6]\nduration = 21600.0\ntime_scale = 1e7\n"
+           "[output]\nhistory_every = 500\n";
+}
+
+std::string creep_physical_time() {
+    return head("creep_physical_tiny", "creep_group_radius = 0.48e-3\n") + creep_table(1.0) +
+           "[protocol]\nkind = \"creep\"\nstresses = [4e6, 6e6, 8e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
+           "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n";
+}
+
+// What must not move: the history, the crack log and the summary's results.
+void expect_same_results(const fs::path& a, const fs::path& b) {
+    EXPECT_TRUE(slurp(a / "history.csv") == slurp(b / "history.csv")) << "history.csv differs";
+    EXPECT_TRUE(slurp(a / "cracks.csv") == slurp(b / "cracks.csv")) << "cracks.csv differs";
+    const auto sa = nlohmann::json::parse(slurp(a / "summary.json")), sb = nlohmann::json::parse(slurp(b / "summary.json"));
+    EXPECT_EQ(sb["status"], "completed");
+    EXPECT_TRUE(sa["results"] == sb["results"]) << "the summary's results differ";
+    EXPECT_EQ(sa["steps"], sb["steps"]);
+    EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << "a completed run keeps no checkpoint";
+}
+
+double random_fraction(double lo, double hi) {
+    static std::mt19937 rng(std::random_device{}());
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+}
+
+// The reference run, then one stopped by SIGINT and resumed (at two threads), then one killed by
+// SIGKILL after periodic checkpoints and resumed.
+void interrupt_and_resume(const std::string& scenario, const std::string& tag) {
+    const creepdem::test::ScratchDir scratch("checkpoint");
+    const fs::path d = scratch.path();
+    write(d / "scenario.toml", scenario);
+    const Exit reference = creepdem({"run", "scenario.toml", "--out", "reference", "--quiet", "--no-pictures"}, d);
+    ASSERT_EQ(reference.code, 0) << reference.err;
+    // The run's time without the specimen genesis (made by the reference run, then read from tiny.csv).
+    const Exit again = creepdem({"run", "scenario.toml", "--out", "again", "--quiet", "--no-pictures"}, d);
+    ASSERT_EQ(again.code, 0) << again.err;
+    const double t = again.seconds;
+
+    const double at = random_fraction(0.15, 0.6) * t;
+    const Exit stopped = creepdem({"run", "scenario.toml", "--out", "stopped", "--quiet", "--no-pictures"}, d, SIGINT, at);
+    ASSERT_EQ(stopped.code, 130) << tag << ": SIGINT after " << at << " s of a " << t << " s run: " << stopped.err;
+    const auto summary = nlohmann::json::parse(slurp(d / "stopped" / "summary.json"));
+    EXPECT_EQ(summary["status"], "interrupted");
+    EXPECT_NE(summary["message"].get<std::string>().find("creepdem resume"), std::string::npos);
+    EXPECT_TRUE(fs::exists(d / "stopped" / "history.csv"));
+    EXPECT_TRUE(fs::exists(d / "stopped" / "checkpoint.bin"));
+    const Exit resumed = creepdem({"resume", "stopped", "--quiet", "--threads", "2"}, d);
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    {
+        SCOPED_TRACE(tag + ": resumed after SIGINT at " + std::to_string(at) + " s");
+        expect_same_results(d / "reference", d / "stopped");
+    }
+
+    const double kill_at = random_fraction(0.3, 0.7) * t;
+    const Exit killed = creepdem({"run", "scenario.toml", "--out", "killed", "--quiet", "--no-pictures",
+                                  "--checkpoint-every", "0.02"}, d, SIGKILL, kill_at);
+    ASSERT_EQ(killed.code, 128 + SIGKILL);
+    ASSERT_TRUE(fs::exists(d / "killed" / "checkpoint.bin")) << tag << ": no periodic checkpoint after " << kill_at << " s";
+    const Exit resumed_kill = creepdem({"resume", "killed", "--quiet"}, d);
+    ASSERT_EQ(resumed_kill.code, 0) << resumed_kill.err;
+    SCOPED_TRACE(tag + ": resumed after SIGKILL at " + std::to_string(kill_at) + " s");
+    expect_same_results(d / "reference", d / "killed");
+}
+
+TEST(Checkpoints, UniaxialInterruptedAndResumedGivesTheSameResults) { interrupt_and_resume(uniaxial(), "uniaxial"); }
+
+TEST(Checkpoints, ExplicitCreepInterruptedAndResumedGivesTheSameResults) {
+    interrupt_and_resume(creep_explicit(), "explicit creep");
+}
+
+TEST(Checkpoints, PhysicalTimeCreepInterruptedAndResumedGivesTheSameResults) {
+    interrupt_and_resume(creep_physical_time(), "physical-time creep");
+}
+
+// A checkpoint to spoil: the uniaxial run stopped at once.
+fs::path stopped_run(const fs::path& d) {
+    write(d / "scenario.toml", uniaxial());
+    const Exit e = creepdem({"run", "scenario.toml", "--out", "run", "--quiet", "--no-pictures"}, d, SIGINT, 0.3);
+    EXPECT_EQ(e.code, 130) << e.err;
+    return d / "run";
+}
+
+Exit resume_spoiled(const fs::path& d, const fs::path& run, const std::string& name, const std::function<void(std::string&)>& spoil) {
+    const fs::path copy = d / name;
+    fs::create_directories(copy);
+    std::string bytes = slurp(run / "checkpoint.bin");
+    spoil(bytes);
+    write(copy / "checkpoint.bin", bytes);
+    return creepdem({"resume", name, "--quiet"}, d);
+}
+
+TEST(Checkpoints, SpoiltCheckpointsAreRefusedSayingWhy) {
+    const creepdem::test::ScratchDir scratch("checkpoint");
+    const fs::path d = scratch.path();
+    const fs::path run = stopped_run(d);
+    ASSERT_TRUE(fs::exists(run / "checkpoint.bin"));
+    struct Case {
+        const char* name;
+        std::function<void(std::string&)> spoil;
+        const char* says;
+    };
+    const std::vector<Case> cases = {
+        {"truncated", [](std::string& b) { b.resize(b.size() * 2 / 3); }, "truncated"},
+        {"corrupt", [](std::string& b) { b[b.size() / 2] ^= 0x5a; }, "corrupt"},
+        {"not_a_checkpoint", [](std::string& b) { b = "step,time\n1,0\n"; }, "not a creepdem checkpoint"},
+        {"other_format", [](std::string& b) { b[16] = 9; }, "format version 9"},
+        {"other_build", [](std::string& b) { b[20] ^= 1; }, "another build"},
+        {"other_scenario", [](std::string& b) { b[28] ^= 1; }, "scenario"},
+    };
+    for (const Case& c : cases) {
+        const Exit e = resume_spoiled(d, run, c.name, c.spoil);
+        EXPECT_EQ(e.code, 2) << c.name << ": " << e.err;
+        EXPECT_NE(e.err.find(c.says), std::string::npos) << c.name << ": " << e.err;
+        EXPECT_NE(e.err.find("checkpoint.bin"), std::string::npos) << c.name << ": the message names the file: " << e.err;
+    }
+    const Exit none = creepdem({"resume", "nowhere", "--quiet"}, d);
+    EXPECT_EQ(none.code, 2);
+    EXPECT_NE(none.err.find("no checkpoint"), std::string::npos) << none.err;
+}
+
+}  // namespace
