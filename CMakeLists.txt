@@ -11,6 +11,7 @@ option(CREEPDEM_BENCH    "Build the Google Benchmark target"              ${PROJ
 option(CREEPDEM_SANITIZE "Build with AddressSanitizer + UBSan (Debug use)" OFF)
 option(CREEPDEM_WERROR   "Treat warnings as errors"                       OFF)
 option(CREEPDEM_PYTHON   "Build the Python package (pybind11)"            ${PROJECT_IS_TOP_LEVEL})
+option(CREEPDEM_MPI      "Sweeps over Open MPI ranks (when libopenmpi-dev is installed)" ON)
 option(CREEPDEM_UNITY_FLOORS "Compile each floor of src/ as one unity unit" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -27,6 +28,9 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(cereal REQUIRED)
+if(CREEPDEM_MPI)
+  find_package(MPI COMPONENTS CXX)  # optional: without it everything but `mpirun creepdem sweep` builds
+endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)

@@ -13,14 +13,19 @@ creepdem_add_floor(record    PUBLIC creepdem_scenario creepdem_io creepdem_rende
 creepdem_add_floor(protocols PUBLIC creepdem_record PRIVATE creepdem_analysis)
 creepdem_add_floor(run       PUBLIC creepdem_scenario PRIVATE creepdem_protocols)
 creepdem_add_floor(calibrate PUBLIC creepdem_lab creepdem_run PRIVATE creepdem_protocols)
+creepdem_add_floor(sweep     PUBLIC creepdem_scenario creepdem_io)
+if(CREEPDEM_MPI AND MPI_CXX_FOUND)
+  target_link_libraries(creepdem_sweep PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(creepdem_sweep PRIVATE CREEPDEM_HAVE_MPI)
+endif()
 target_compile_definitions(creepdem_record PRIVATE CREEPDEM_VERSION="${PROJECT_VERSION}")
 
 # Each folder lists its own sources in its own CMakeLists.txt (explicit lists, no globbing).
-foreach(folder core io render analytic lab engine specimen scenario analysis record protocols run calibrate)
+foreach(folder core io render analytic lab engine specimen scenario analysis record protocols run calibrate sweep)
   add_subdirectory(${folder})
 endforeach()
 
 # Everything, for the application, the tests and the benchmarks.
 add_library(creepdem_lib INTERFACE)
 target_link_libraries(creepdem_lib INTERFACE creepdem_calibrate creepdem_protocols creepdem_analysis
-                                             creepdem_render)
+                                             creepdem_render creepdem_sweep)

@@ -2,6 +2,7 @@ target_sources(creepdem PRIVATE
   main.cpp
   cmd_analytic.cpp
   cmd_run.cpp
+  cmd_sweep.cpp
   cmd_bench.cpp
   cmd_fit.cpp
   cmd_compare.cpp

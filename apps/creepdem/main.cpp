@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
     cli::register_analytic_study(app, action);
     cli::register_run(app, action);
     cli::register_resume(app, action);
+    cli::register_sweep(app, action);
     cli::register_bench(app, action);
     cli::register_fit(app, action);
     cli::register_compare(app, action);

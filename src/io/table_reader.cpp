@@ -1,6 +1,7 @@
 #include "io/table_reader.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -199,6 +200,67 @@ std::vector<TableReader> TableReader::array_of_tables(std::string_view key) {
         const auto* t = a->get(k)->as_table();
         if (!t) throw InputError(fmt::format("{}: {}: element {} is not a table", where(a->get(k)), key_name(key), k + 1));
         out.emplace_back(*t, file_, fmt::format("{}{}[{}]", path_.empty() ? "" : path_ + ".", key, k + 1));
+    }
+    return out;
+}
+
+std::vector<std::string> TableReader::keys() const {
+    std::vector<std::string> out;
+    for (const auto& [k, v] : *table_) out.emplace_back(k.str());
+    return out;
+}
+
+namespace {
+// One TOML value as TOML text; a float keeps its exact value and stays a float.
+std::string toml_text(const toml::node& n) {
+    if (const auto* f = n.as_floating_point()) {
+        std::string s = fmt::format("{}", f->get());
+        if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+        return s;
+    }
+    if (const auto* str = n.as_string()) {  // a basic string: quotes and backslashes escaped
+        std::string s = "\"";
+        for (const char c : str->get()) {
+            if (c == '"' || c == '\\') s += '\\';
+            s += c;
+        }
+        return s + "\"";
+    }
+    if (const auto* a = n.as_array()) {
+        std::string s = "[";
+        for (std::size_t k = 0; k < a->size(); ++k) s += (k ? ", " : "") + toml_text(*a->get(k));
+        return s + "]";
+    }
+    std::ostringstream out;
+    n.visit([&](const auto& v) { out << v; });
+    return out.str();
+}
+}  // namespace
+
+std::vector<std::string> TableReader::strings(std::string_view key) {
+    const toml::node* n = get(key);
+    if (!n) fail(key, "missing required key (expected an array of strings)");
+    const auto* a = n->as_array();
+    std::vector<std::string> out;
+    if (a)
+        for (const auto& e : *a)
+            if (const auto* s = e.as_string()) out.push_back(s->get());
+    if (!a || a->empty() || out.size() != a->size())
+        throw InputError(fmt::format("{}: {}: expected a non-empty array of strings", where(n), key_name(key)));
+    return out;
+}
+
+std::vector<std::string> TableReader::toml_values(std::string_view key, std::size_t min_size) {
+    const toml::node* n = get(key);
+    if (!n) fail(key, "missing required key (expected an array of values)");
+    const auto* a = n->as_array();
+    if (!a || a->size() < min_size)
+        throw InputError(fmt::format("{}: {}: expected an array of at least {} value{}", where(n), key_name(key), min_size,
+                                     min_size == 1 ? "" : "s"));
+    std::vector<std::string> out;
+    for (const auto& e : *a) {
+        if (e.is_table()) throw InputError(fmt::format("{}: {}: expected values, got a table", where(&e), key_name(key)));
+        out.push_back(toml_text(e));
     }
     return out;
 }

@@ -66,6 +66,13 @@ public:
     /// Array of tables ([[key]]); empty if absent.
     std::vector<TableReader> array_of_tables(std::string_view key);
 
+    /// A non-empty list of strings.
+    std::vector<std::string> strings(std::string_view key);
+    /// The table's keys (sorted).
+    std::vector<std::string> keys() const;
+    /// The elements of the array `key` as TOML text ("3.0e7", "\"implicit\"", "[1, 2]"), for overrides
+    /// built from a list. At least `min_size` elements.
+    std::vector<std::string> toml_values(std::string_view key, std::size_t min_size = 1);
     /// Marks a key as handled by someone else (e.g. a dispatcher that reads "model" first).
     void mark_read(std::string_view key) { read_.insert(std::string(key)); }
 

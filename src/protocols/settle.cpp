@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace creepdem {
 
@@ -28,6 +29,13 @@ int run_settle(const Scenario& scenario, World& world, const RecorderOptions& op
         while (true) {
             if (p.max_steps && world.step_count() >= p.max_steps) { stop_reason = "max_steps"; break; }
             if (p.duration > 0.0 && world.time() >= p.duration) { stop_reason = "duration"; break; }
+            if (interrupt_requested()) {  // no checkpoint for loose disks: the outputs so far, then stop
+                rec.sample(world);
+                rec.snapshot(world);
+                rec.finish(world, "interrupted", {{"protocol", "settle"}, {"stop_reason", "interrupted"}},
+                           fmt::format("stopped by a signal at step {} (a settle run keeps no checkpoint)", world.step_count()));
+                throw Interrupted{world.step_count()};
+            }
             world.step();
             const std::uint64_t n = world.step_count();
             if (n % history_every == 0) {

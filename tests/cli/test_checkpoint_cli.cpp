@@ -5,72 +5,32 @@
 // or build, or whose scenario does not match, is refused with exit 2 and a message that says which.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "creepdem_child.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-}
+using creepdem::test::slurp;
+using Exit = creepdem::test::ChildExit;
 
 void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
-struct Exit {
-    int code = -1;           // exit status, or 128 + signal
-    std::string err;
-    double seconds = 0.0;
-};
-
-// Runs creepdem with `args` (in `dir`); sends `signal` after `delay_s` when given.
 Exit creepdem(const std::vector<std::string>& args, const fs::path& dir, int signal = 0, double delay_s = 0.0) {
-    const fs::path err = dir / "stderr.txt";
-    const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = fork();
-    if (pid == 0) {
-        if (chdir(dir.c_str()) != 0) _exit(99);
-        const int fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        dup2(fd, 2);
-        const int null = open("/dev/null", O_WRONLY);
-        dup2(null, 1);
-        std::vector<char*> argv{const_cast<char*>(CREEPDEM_BINARY)};
-        for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-        argv.push_back(nullptr);
-        execv(CREEPDEM_BINARY, argv.data());
-        _exit(98);
-    }
-    if (signal) {
-        usleep(static_cast<useconds_t>(delay_s * 1e6));
-        kill(pid, signal);
-    }
-    int status = 0;
-    waitpid(pid, &status, 0);
-    Exit e;
-    e.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    e.err = slurp(err);
-    e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return e;
+    return creepdem::test::run_child(args, dir, signal, delay_s);
 }
 
 // The tiny bonded specimen (10 mm x 20 mm, ~400 grains) with Table 7's contacts; `extra` goes into [contacts].
