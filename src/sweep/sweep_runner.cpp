@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -84,6 +85,24 @@ void make_specimens(const std::vector<const PreparedPoint*>& todo, const SweepDe
         const Scenario sc = parse_scenario(text, def.base.string(), p->overrides);
         obtain_specimen(*sc.specimen, options.threads, options.progress);
     }
+}
+
+const nlohmann::json* result_at(const nlohmann::json& results, const std::string& key) {
+    const nlohmann::json* v = &results;
+    for (std::size_t at = 0; v && at != std::string::npos;) {
+        const auto dot = key.find('.', at);
+        const std::string part = key.substr(at, dot == std::string::npos ? std::string::npos : dot - at);
+        if (v->is_object()) {
+            v = v->contains(part) ? &(*v)[part] : nullptr;
+        } else if (v->is_array() && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos) {
+            const std::size_t k = std::stoul(part);
+            v = k < v->size() ? &(*v)[k] : nullptr;
+        } else {
+            v = nullptr;
+        }
+        at = dot == std::string::npos ? dot : dot + 1;
+    }
+    return v;
 }
 
 namespace {
@@ -171,13 +190,7 @@ void report(const SweepDef& def, const SweepOptions& options, const PreparedPoin
     if (!options.progress) return;
     std::string shown;
     for (const std::string& key : def.results) {
-        const nlohmann::json* v = &o.results;
-        for (std::size_t at = 0; v && at != std::string::npos;) {
-            const auto dot = key.find('.', at);
-            const std::string part = key.substr(at, dot == std::string::npos ? std::string::npos : dot - at);
-            v = v->is_object() && v->contains(part) ? &(*v)[part] : nullptr;
-            at = dot == std::string::npos ? dot : dot + 1;
-        }
+        const nlohmann::json* v = result_at(o.results, key);
         if (v && v->is_number()) shown += fmt::format(" {}={:.4g}", key, v->get<double>());
     }
     std::fprintf(stderr, "sweep: point %zu/%zu %s (%.1f s)%s%s%s\n", p.point.index, def.points.size(), o.status.c_str(),
@@ -250,13 +263,7 @@ std::string csv_field(const std::string& s) {
 }
 
 std::string json_cell(const nlohmann::json& results, const std::string& key) {
-    const nlohmann::json* v = &results;
-    for (std::size_t at = 0; v && at != std::string::npos;) {
-        const auto dot = key.find('.', at);
-        const std::string part = key.substr(at, dot == std::string::npos ? std::string::npos : dot - at);
-        v = v->is_object() && v->contains(part) ? &(*v)[part] : nullptr;
-        at = dot == std::string::npos ? dot : dot + 1;
-    }
+    const nlohmann::json* v = result_at(results, key);
     if (!v || v->is_null()) return "";
     if (v->is_number_float()) return fmt::format("{}", v->get<double>());
     if (v->is_number()) return v->dump();
@@ -287,6 +294,10 @@ void write_plot(const SweepDef& def, const std::vector<PointOutcome>& outcomes, 
         s.x.push_back(vx);
         s.y.push_back(vy);
     }
+    if (s.x.empty()) {
+        std::fprintf(stderr, "sweep: no point has a value of %s yet: no plot\n", def.plot_y->c_str());
+        return;
+    }
     LinePlot plot;
     plot.title = fmt::format("{}: {} against {}", def.file.stem().string(), *def.plot_y, *def.plot_x);
     plot.x_label = *def.plot_x;
@@ -298,21 +309,23 @@ void write_plot(const SweepDef& def, const std::vector<PointOutcome>& outcomes, 
 }  // namespace
 
 std::string sweep_csv(const SweepDef& def, const std::vector<PointOutcome>& outcomes) {
-    std::string out = "point";
-    for (const auto& p : def.parameters) out += "," + csv_field(p);
-    if (def.seeds) out += ",seed";
-    out += ",status";
-    for (const auto& r : def.results) out += "," + csv_field(r);
-    out += ",reason\n";
+    std::vector<std::string> header = {"point"};
+    for (const auto& p : def.parameters) header.push_back(csv_field(p));
+    if (def.seeds) header.emplace_back("seed");
+    header.emplace_back("status");
+    for (const auto& r : def.results) header.push_back(csv_field(r));
+    header.emplace_back("reason");
+    std::string out = fmt::format("{}\n", fmt::join(header, ","));
     for (std::size_t k = 0; k < def.points.size(); ++k) {
         const SweepPoint& p = def.points[k];
         const PointOutcome& o = outcomes[k];
-        out += std::to_string(p.index);
-        for (const auto& v : p.values) out += "," + value_cell(v);
-        if (def.seeds) out += "," + std::to_string(*p.seed);
-        out += "," + (o.status.empty() ? std::string("not_run") : o.status);
-        for (const auto& r : def.results) out += "," + json_cell(o.results, r);
-        out += "," + csv_field(o.reason) + "\n";
+        std::vector<std::string> row = {std::to_string(p.index)};
+        for (const auto& v : p.values) row.push_back(value_cell(v));
+        if (def.seeds) row.push_back(std::to_string(*p.seed));
+        row.push_back(o.status.empty() ? std::string("not_run") : o.status);
+        for (const auto& r : def.results) row.push_back(json_cell(o.results, r));
+        row.push_back(csv_field(o.reason));
+        out += fmt::format("{}\n", fmt::join(row, ","));
     }
     return out;
 }

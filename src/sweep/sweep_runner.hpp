@@ -54,6 +54,10 @@ PointOutcome run_point(const PreparedPoint& p, const SweepDef& def, const SweepO
 void run_points_locally(const std::vector<const PreparedPoint*>& todo, const SweepDef& def, const SweepOptions& options,
                         std::vector<PointOutcome>& outcomes);
 
+/// The value at a dotted path of a run's results ("failure.stage", "stages.0.creep_strain": arrays by
+/// 0-based index), or null.
+const nlohmann::json* result_at(const nlohmann::json& results, const std::string& key);
+
 /// sweep.csv: point, the parameters, seed, status, the results, reason.
 std::string sweep_csv(const SweepDef& def, const std::vector<PointOutcome>& outcomes);
 /// Writes DIR/sweep.csv (atomically) and DIR/sweep.png when the sweep has a [plot].
