@@ -47,6 +47,7 @@ void register_run(CLI::App& app, Action& action) {
         std::vector<std::string> set;
         std::uint64_t max_steps = 0;
         bool no_pictures = false;
+        bool strict = false;
         RunningOptions running;
     };
     auto opt = std::make_shared<Options>();
@@ -59,6 +60,8 @@ void register_run(CLI::App& app, Action& action) {
     cmd->add_option("--max-steps", opt->max_steps, "Stop after at most this many steps (quick looks, tests)")
         ->check(CLI::PositiveNumber);
     cmd->add_flag("--no-pictures", opt->no_pictures, "Skip the PNG specimen pictures (faster; plots are still drawn)");
+    cmd->add_flag("--strict", opt->strict,
+                  "Input warnings (values out of scale for rock: a unit slip?) are errors, suspect results exit 1");
     add_running_options(cmd, opt->running);
     cmd->callback([&action, opt] {
         action = [opt] {
@@ -67,6 +70,7 @@ void register_run(CLI::App& app, Action& action) {
             if (!opt->out.empty()) o.out_dir = opt->out;
             if (opt->max_steps > 0) o.max_steps = opt->max_steps;
             o.pictures = !opt->no_pictures;
+            o.strict = opt->strict;
             apply(opt->running, o);
             install_interrupt_handlers();
             return run_scenario(std::move(s), o);

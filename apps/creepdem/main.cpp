@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -48,6 +49,10 @@ int main(int argc, char** argv) {
         return kExitInputError;
     } catch (const SimulationError& e) {
         std::fprintf(stderr, "creepdem: simulation failed: %s\n", e.what());
+        return kExitSimulationFailure;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "creepdem: out of memory: the run asked for more memory than this machine has (fewer or "
+                             "larger grains, or a smaller region)\n");
         return kExitSimulationFailure;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "creepdem: internal error: %s\n", e.what());

@@ -108,7 +108,12 @@ void bind_scenario(py::module_& m) {
         "run_scenario",
         [](Scenario sc, std::optional<std::filesystem::path> out_dir, std::optional<int> threads,
            std::optional<std::uint64_t> max_steps, bool progress, bool pictures) {
-            RunOverrides o{out_dir, threads, max_steps, progress, pictures};
+            RunOverrides o;
+            o.out_dir = out_dir;
+            o.threads = threads;
+            o.max_steps = max_steps;
+            o.progress = progress;
+            o.pictures = pictures;
             py::gil_scoped_release release;
             return run_scenario(std::move(sc), o);
         },

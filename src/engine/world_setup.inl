@@ -23,6 +23,15 @@ std::uint32_t BasicWorld<Models>::add_particle(double x, double y, double radius
     CREEPDEM_ASSERT(radius > 0.0 && density > 0.0);
     const double mass = density * std::numbers::pi * radius * radius * settings_.thickness;
     const double inertia = 0.5 * mass * radius * radius;  // solid disk
+    // A mass or inertia that over- or underflows would read as a fixed grain (1/m = 0) or as none.
+    const bool usable = [](double m) { return std::isfinite(m) && m > 0.0 && std::isfinite(1.0 / m) && 1.0 / m > 0.0; }(mass) &&
+                        std::isfinite(1.0 / inertia) && 1.0 / inertia > 0.0 && std::isfinite(inertia);
+    if (!usable) {
+        throw InputError(fmt::format(
+            "a grain of radius {:g} m and density {:g} kg/m^3 in a thickness of {:g} m has mass {:g} kg and inertia {:g} "
+            "kg m^2: not usable numbers (SI units: check the density, the radii and [simulation] thickness)",
+            radius, density, settings_.thickness, mass, inertia));
+    }
     const auto index = static_cast<std::uint32_t>(p_.size());
     p_.x.push_back(x);
     p_.y.push_back(y);

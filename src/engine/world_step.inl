@@ -107,6 +107,12 @@ void BasicWorld<Models>::estimate_timestep() {
         }
         if (!std::isfinite(dt)) dt = 1e-6;
     }
+    if (!(dt > 0.0)) {
+        // A stiffness that overflowed (k = inf gives dt = 0): the run would never advance its clock.
+        throw InputError(fmt::format(
+            "the critical timestep is {:g} s: a contact stiffness is not finite or a grain mass is zero (SI units: check "
+            "the moduli, stiffnesses, densities and [simulation] thickness for values like 1e308)", dt));
+    }
     critical_dt_ = dt;
     dt_ = settings_.timestep > 0.0 ? settings_.timestep : settings_.timestep_safety * dt;
 }

@@ -277,6 +277,8 @@ void TableReader::finish() const {
     }
 }
 
+std::string location_of(const toml::node& node, const std::string& file) { return located(node.source(), file); }
+
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides) {
     for (const std::string& o : overrides) {
         const std::string where = "--set " + o;

@@ -82,6 +82,9 @@ public:
     /// An InputError located at `key` (or at the table if the key is absent).
     [[noreturn]] void fail(std::string_view key, std::string_view message) const;
 
+    /// "file:line:col" of a key (of the table when the key is absent).
+    std::string where_of(std::string_view key) const { return where(table_->get(key)); }
+
     const std::string& file() const { return file_; }
     const std::string& path() const { return path_; }
 
@@ -96,6 +99,9 @@ private:
     std::set<std::string> read_;
     std::set<std::string> allowed_;  // keys asked for, present or not (for the error message)
 };
+
+/// "file:line:col" of a node of a file (or the override that gave it).
+std::string location_of(const toml::node& node, const std::string& file);
 
 /// Applies command-line overrides "dotted.key=VALUE" (VALUE in TOML; a bare word is a string) to a
 /// parsed file: tables are made as needed, a value is replaced. The values' locations name their

@@ -118,6 +118,7 @@ RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosi
     rock.area = sp.width() * sc.world.thickness;
     reset_gauges(rock);
     if (side_walls) add_confining_walls(rock);
+    check_runnable(world, sc);  // a timestep that is zero, or fixed above the critical one, is refused here
     return rock;
 }
 

@@ -57,6 +57,17 @@ UniaxialResults analyse_uniaxial(std::span<const double> strain, std::span<const
     return r;
 }
 
+std::vector<std::string> uniaxial_suspicions(const UniaxialResults& r, std::size_t bonds, std::size_t cracks) {
+    std::vector<std::string> out;
+    if (r.young_modulus > 0.0 && (r.poisson_ratio < -1.0 || r.poisson_ratio > 0.5))
+        out.push_back(fmt::format("Poisson's ratio {:.3g} is outside [-1, 0.5], the range of an isotropic elastic solid", r.poisson_ratio));
+    if (bonds > 0 && cracks >= bonds) out.push_back(fmt::format("all {} bonds broke", bonds));
+    else if (bonds > 0 && 2 * r.cracks_at_peak > bonds)
+        out.push_back(fmt::format("{} of the {} bonds had broken before the peak (more than half): check the bond strengths' "
+                                  "units (Pa)", r.cracks_at_peak, bonds));
+    return out;
+}
+
 namespace {
 
 // Copies of the world for the crack-initiation pictures: the state at the first sample whose crack
@@ -302,6 +313,7 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
                              fmt::format("{}: final, {} tension / {} shear cracks", sc.name, counts.tension, counts.shear), &ref,
                              flaw_lines);
     }
+    for (const std::string& reason : uniaxial_suspicions(r, bonds, counts.total())) rec.mark_suspect(reason);
     rec.finish(world, "completed", report.results);
 
     write_stress_strain_png(h, fmt::format("{}: uniaxial compression (UCS {:.3g} MPa, E50 {:.3g} GPa)", sc.name, r.ucs / 1e6,

@@ -50,6 +50,10 @@ struct UniaxialReport {
 UniaxialReport report_uniaxial(LabTest& test, const Scenario& scenario, const RelaxResult& relaxed,
                                const StrainRampResult& ramp, double strain_rate, double imbalance_warning);
 
+/// Why results are not physical, if they are not (summary.json "suspect"): Poisson's ratio outside
+/// [-1, 0.5], more than half the bonds broken before the peak, every bond broken.
+std::vector<std::string> uniaxial_suspicions(const UniaxialResults& r, std::size_t bonds, std::size_t cracks);
+
 UniaxialResults analyse_uniaxial(std::span<const double> axial_strain, std::span<const double> axial_stress,
                                  std::span<const double> lateral_strain, std::span<const double> cracks);
 

@@ -1,6 +1,12 @@
 #include "record/run_recorder.hpp"
 
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+
 #include "core/atomic_file.hpp"
+#include "core/error.hpp"
 #include "engine/crack.hpp"
 #include "io/json_summary.hpp"
 #include "io/seconds_clock.hpp"
@@ -33,6 +39,20 @@ void RunRecorder::sample(const World& world, const std::vector<double>& protocol
     row_.clear();
     append_world_history(world, row_);
     row_.insert(row_.end(), protocol_values.begin(), protocol_values.end());
+    // Run-time guard: an energy, force or gauge that overflowed ends the run here, with the reason,
+    // not as "completed" with inf in the history.
+    // (The unbalanced-force ratio is +inf by definition while gravity pushes grains that touch nothing.)
+    for (std::size_t c = 0; c < row_.size() && !overflowed_; ++c) {
+        const bool may_be_infinite = history_.column_names()[c] == "unbalanced_ratio" && std::isinf(row_[c]);
+        if (!std::isfinite(row_[c]) && !may_be_infinite) {
+            overflowed_ = true;  // once: the failure report samples the state again
+            history_.add_row(row_);
+            throw SimulationError(fmt::format(
+                "{} is {} at step {} (t = {:g} s): the run overflowed. Look for a value far out of scale in the scenario "
+                "(gravity, a velocity, a modulus, a density; SI units) or a timestep above the critical one",
+                history_.column_names()[c], row_[c], world.step_count(), world.time()));
+        }
+    }
     history_.add_row(row_);
     flusher_.flush_if_due(history_, options_.dir / "history.csv");
 }
@@ -89,6 +109,11 @@ void RunRecorder::load_state(InArchive& a) {
     }
 }
 
+void RunRecorder::mark_suspect(const std::string& reason) {
+    suspect_.push_back(reason);
+    std::fprintf(stderr, "warning: suspect result: %s\n", reason.c_str());
+}
+
 void RunRecorder::flush_history() { flusher_.flush(history_, options_.dir / "history.csv"); }
 
 void RunRecorder::progress(double fraction, const std::string& text) {
@@ -109,6 +134,11 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
     if (!message.empty()) s["message"] = message;
     s["scenario"] = input_file_record(scenario_.file, scenario_.text);
     if (!scenario_.overrides.empty()) s["overrides"] = scenario_.overrides;
+    if (!scenario_.warnings.empty()) s["input_warnings"] = scenario_.warnings;
+    if (!suspect_.empty()) {
+        s["suspect"] = true;
+        s["suspect_reasons"] = suspect_;
+    }
     s["particles"] = world.particles().size();
     s["walls"] = world.walls().size();
     s["contacts"] = world.active_contact_count();

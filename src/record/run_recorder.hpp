@@ -58,6 +58,9 @@ public:
     /// Checkpoints: the history rows, the snapshot count and the .pvd series.
     void save_state(OutArchive& archive) const;
     void load_state(InArchive& archive);
+    /// Marks the results as not physical (summary.json "suspect": true, with the reasons; on stderr).
+    void mark_suspect(const std::string& reason);
+    [[nodiscard]] const std::vector<std::string>& suspect_reasons() const { return suspect_; }
     /// Writes history.csv now (before a stop).
     void flush_history();
 
@@ -75,6 +78,8 @@ private:
     std::unique_ptr<ProgressReporter> progress_;
     double start_s_;
     std::vector<double> row_;
+    std::vector<std::string> suspect_;
+    bool overflowed_ = false;
 };
 
 }  // namespace creepdem

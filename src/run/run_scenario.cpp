@@ -1,8 +1,12 @@
 #include "run/run_scenario.hpp"
 
+#include <cstdio>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
+#include "io/text_file.hpp"
 #include "protocols/brazilian.hpp"
 #include "protocols/creep.hpp"
 #include "protocols/settle.hpp"
@@ -43,10 +47,14 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
             p.max_steps = p.max_steps == 0 ? *overrides.max_steps : std::min(p.max_steps, *overrides.max_steps);
         }, scenario.protocol);
     }
+    for (const std::string& w : scenario.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (overrides.strict && !scenario.warnings.empty())
+        throw InputError(scenario.warnings.front() + " (an error with --strict)");
     RecorderOptions options{scenario.output.dir, scenario.output.flush_seconds, scenario.output.vtk, overrides.progress,
                             overrides.pictures, std::nullopt, overrides.resume};
     if (!scenario.specimen) {
         World world = build_world(scenario);
+        check_runnable(world, scenario);
         return run_settle(scenario, world, options);
     }
     const Specimen specimen = overrides.specimen ? *overrides.specimen
@@ -57,7 +65,14 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
                      specimen};
     options.checkpoint = CheckpointPolicy{checkpoint, scenario.output.checkpoint_every, scenario_identity(scenario),
                                           checkpoint_layout(), to_bytes(header)};
-    const int code = run_test(scenario, specimen, options);
+    int code = run_test(scenario, specimen, options);
+    if (overrides.strict && code == kExitOk) {
+        const auto summary = nlohmann::json::parse(read_text_file(scenario.output.dir / "summary.json"));
+        if (summary.value("suspect", false)) {
+            std::fprintf(stderr, "creepdem: the results are suspect (summary.json suspect_reasons); exit 1 with --strict\n");
+            code = kExitSimulationFailure;
+        }
+    }
     // A run that ended has nothing to continue: its checkpoint goes (an interrupted one keeps it).
     std::error_code ignored;
     std::filesystem::remove(checkpoint, ignored);

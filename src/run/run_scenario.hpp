@@ -19,6 +19,8 @@ struct RunOverrides {
     bool progress = true;
     bool pictures = true;
     std::optional<double> checkpoint_every;         ///< replaces [output].checkpoint_every [s]
+    /// Input warnings (unit slips) are errors, and a run whose results are suspect exits 1.
+    bool strict = false;
     /// Set by resume_run (run/resume.hpp): the checkpoint's test state and the specimen it was made from.
     std::shared_ptr<const std::string> resume;
     std::shared_ptr<const Specimen> specimen;

@@ -1,6 +1,8 @@
 #include "scenario/scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -33,6 +35,8 @@ void read_simulation(TableReader& t, Scenario& s) {
     w.local_damping = t.number_or("local_damping", 0.7, Range::unit_interval_open_top());
     // "auto" (critical estimate x safety, re-evaluated at every contact search) or a fixed value [s].
     w.timestep = t.number_or_keyword("timestep", "auto", Range::positive()).value_or(0.0);
+    s.where["simulation.timestep"] = t.where_of("timestep");
+    s.timestep_unchecked = t.boolean_or("timestep_unchecked", false);
     w.timestep_safety = t.number_or("timestep_safety", 0.8, {0.0, 1.0, true, false});
     w.search_skin = t.number_or("search_skin", 0.0, Range::non_negative());
     w.threads = static_cast<int>(t.integer_or("threads", 0, 0, 1024));
@@ -88,6 +92,18 @@ void read_particles(TableReader& t, Scenario& s) {
     }
     if (p.x_max - p.x_min < 2.0 * p.radius_max || p.y_max - p.y_min < 2.0 * p.radius_max) {
         t.fail("region", "is smaller than one disk of radius_max");
+    }
+    // Random sequential placement jams at a covered fraction of ~0.547 for equal disks (Hinrichsen,
+    // Feder & Jossang 1986): asking for more would only exhaust the placement attempts.
+    const double mean_area = std::numbers::pi * (p.radius_min * p.radius_min + p.radius_min * p.radius_max +
+                                                 p.radius_max * p.radius_max) / 3.0;  // E[pi r^2], r uniform
+    const double region = (p.x_max - p.x_min) * (p.y_max - p.y_min);
+    constexpr double kJamming = 0.547;
+    if (static_cast<double>(p.count) * mean_area > kJamming * region) {
+        t.fail("count", fmt::format("{} disks of radius {:g}-{:g} m cover {:.3g} m^2, more than random placement can fit in "
+                                    "the region's {:.3g} m^2 (at most a fraction {} of it): about {} fit",
+                                    p.count, p.radius_min, p.radius_max, static_cast<double>(p.count) * mean_area, region,
+                                    kJamming, static_cast<std::uint64_t>(kJamming * region / mean_area)));
     }
     t.finish();
     s.random_particles = p;
@@ -244,6 +260,57 @@ void read_output(TableReader& t, Scenario& s) {
     t.finish();
 }
 
+// Values in range but out of scale for rock and soil: the usual slip is MPa written where Pa is meant
+// ("tensile_strength = 30"). Warnings, not errors: a model material may be unusual on purpose.
+struct PlausibleRange {
+    const char* key;
+    double low, high;
+    const char* what;
+};
+constexpr PlausibleRange kPlausible[] = {
+    {"effective_modulus", 1e5, 1e12, "a modulus of rock or soil"},
+    {"bond_effective_modulus", 1e5, 1e12, "a modulus of rock or soil"},
+    {"kelvin_modulus", 1e5, 1e12, "a modulus of rock or soil"},
+    {"maxwell_modulus", 1e5, 1e12, "a modulus of rock or soil"},
+    {"tensile_strength", 1e5, 1e12, "a strength of rock or soil"},
+    {"cohesion", 1e5, 1e12, "a strength of rock or soil"},
+    {"stresses", 1e3, 1e10, "a stress on a rock specimen"},
+    {"confining_stress", 1e3, 1e10, "a stress on a rock specimen"},
+    {"isotropic_stress", 1e3, 1e10, "a stress on a rock specimen"},
+};
+
+void plausibility_warnings(const toml::table& table, const std::string& path, const std::string& file,
+                           std::vector<std::string>& out) {
+    for (const auto& [k, node] : table) {
+        const std::string key(k.str());
+        const std::string name = path.empty() ? key : path + "." + key;
+        if (const auto* sub = node.as_table()) {
+            plausibility_warnings(*sub, name, file, out);
+            continue;
+        }
+        if (const auto* array = node.as_array(); array && array->is_array_of_tables()) {
+            for (std::size_t i = 0; i < array->size(); ++i)
+                plausibility_warnings(*array->get(i)->as_table(), fmt::format("{}[{}]", name, i + 1), file, out);
+            continue;
+        }
+        for (const PlausibleRange& r : kPlausible) {
+            if (key != r.key) continue;
+            auto check = [&](const toml::node& n) {
+                const double v = n.value<double>().value_or(0.0);
+                if (!(v > 0.0) || !std::isfinite(v) || (v >= r.low && v <= r.high)) return;
+                out.push_back(fmt::format("{}: [{}] {} = {:g} Pa is out of scale for {} ({:g} to {:g} Pa){}", location_of(n, file),
+                                          path, key, v, r.what, r.low, r.high,
+                                          v < r.low ? fmt::format("; all values are SI (if {:g} MPa is meant, write {:g})", v, v * 1e6) : ""));
+            };
+            if (const auto* a = node.as_array()) {
+                for (const auto& e : *a) check(e);
+            } else {
+                check(node);
+            }
+        }
+    }
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<std::string>& overrides) {
@@ -306,11 +373,26 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
         s.output.dir = "out/" + s.name;
     }
     root.finish();
+    plausibility_warnings(root_table, "", file, s.warnings);
     return s;
 }
 
 Scenario read_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
     return parse_scenario(read_text_file(file), file.string(), overrides);
+}
+
+void check_runnable(World& world, const Scenario& s) {
+    const double dt = world.timestep();  // the first contact search; a non-finite estimate throws there
+    const double critical = world.critical_timestep();
+    if (s.world.timestep > 0.0 && s.world.timestep > critical && !s.timestep_unchecked) {
+        const auto w = s.where.find("simulation.timestep");
+        throw InputError(fmt::format(
+            "{}: [simulation] timestep: {:g} s is above the critical timestep {:g} s of this assembly: the run would be "
+            "unstable (grains tunnel through each other and the walls). Use timestep = \"auto\" or a value below {:g} s, "
+            "or set timestep_unchecked = true if you know why it is safe",
+            w == s.where.end() ? s.file : w->second, s.world.timestep, critical, critical));
+    }
+    (void)dt;
 }
 
 std::uint64_t scenario_identity(const Scenario& s) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -141,7 +142,19 @@ struct Scenario {
     std::optional<ModelSpec> flaw_joint;
     ProtocolDef protocol;
     OutputDef output;
+    /// Where some keys were given ("file:line:col" or "--set ..."), for checks made after reading
+    /// (check_runnable): "simulation.timestep".
+    std::map<std::string, std::string> where;
+    /// Values in range but implausible for rock (a likely unit slip), each naming its key and place.
+    std::vector<std::string> warnings;
+    /// [simulation] timestep_unchecked: a fixed timestep above the critical one is accepted.
+    bool timestep_unchecked = false;
 };
+
+/// Checks after reading, before running, on the world built from the scenario (after its first
+/// contact search): the critical timestep is finite and positive, and a fixed timestep is not above
+/// it unless timestep_unchecked says so. Throws InputError naming the key and its place.
+void check_runnable(World& world, const Scenario& scenario);
 
 /// Reads and validates a scenario file, with command-line overrides ("contacts.bond.tensile_strength=25e6",
 /// docs/scenario.md "Overrides") applied before. Throws InputError (file:line:col or the override, key,

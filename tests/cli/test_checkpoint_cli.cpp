@@ -207,3 +207,21 @@ TEST(Checkpoints, SpoiltCheckpointsAreRefusedSayingWhy) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Checkpoints, SettleStopsOnSigintWithItsOutputs) {
+    // Loose disks keep no checkpoint, but a signal still stops the run with complete outputs.
+    const creepdem::test::ScratchDir scratch("checkpoint");
+    const fs::path d = scratch.path();
+    const std::string example = std::string(CREEPDEM_SOURCE_DIR) + "/examples/gravity_deposit.toml";
+    const Exit e = creepdem({"run", example, "--out", "settle", "--quiet"}, d, SIGINT, 1.0);
+    ASSERT_EQ(e.code, 130) << e.err;
+    const auto summary = nlohmann::json::parse(slurp(d / "settle" / "summary.json"));
+    EXPECT_EQ(summary["status"], "interrupted");
+    EXPECT_GT(summary["steps"].get<int>(), 0);
+    EXPECT_FALSE(fs::exists(d / "settle" / "checkpoint.bin"));
+    EXPECT_NE(slurp(d / "settle" / "history.csv").find('\n'), std::string::npos);
+}
+
+}  // namespace

@@ -99,4 +99,39 @@ TEST(RunCli, UnknownFlagAndMissingFileExitTwo) {
     fs::remove_all(d);
 }
 
+TEST(RunCli, OverflowStopsTheRunWithTheReason) {
+    // Gravity of 1e308 m/s^2 is a finite number that overflows the energies within steps: exit 1 and
+    // a message naming the column, never "completed" with inf in the history.
+    const fs::path d = scratch_dir("overflow");
+    const auto r = run("run " + kExample + " --max-steps 3000 --quiet --set output.history_every=10 --set 'simulation.gravity=[0.0, -1e308]' --out " +
+                           (d / "out").string(), d);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_NE(r.err.find("the run overflowed"), std::string::npos) << r.err;
+    const auto summary = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+    EXPECT_EQ(summary["status"], "failed");
+    fs::remove_all(d);
+}
+
+TEST(RunCli, UnitSlipIsWarnedAndMarkedSuspectAndStrictMakesItAnError) {
+    // tensile_strength = 30 (MPa meant): a located warning, every bond breaks, the summary says suspect.
+    const fs::path d = scratch_dir("slip");
+    const std::string ucs = std::string(CREEPDEM_SOURCE_DIR) + "/examples/sweeps/ucs_tiny.toml";
+    const std::string slip = " --set contacts.bond.tensile_strength=30 --set specimen.file=\\\"" + (d / "tiny.csv").string() + "\\\"";
+    const auto r = run("run " + ucs + slip + " --quiet --no-pictures --out " + (d / "out").string(), d);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("warning: --set contacts.bond.tensile_strength=30: [contacts.bond] tensile_strength = 30 Pa is out of scale"),
+              std::string::npos) << r.err;
+    const auto summary = nlohmann::json::parse(slurp(d / "out" / "summary.json"));
+    EXPECT_EQ(summary["suspect"], true);
+    EXPECT_EQ(summary["input_warnings"].size(), 1u);
+    bool all_broke = false;
+    for (const auto& reason : summary["suspect_reasons"]) all_broke |= reason.get<std::string>().find("bonds broke") != std::string::npos;
+    EXPECT_TRUE(all_broke) << summary["suspect_reasons"];
+    const auto strict = run("run " + ucs + slip + " --strict --quiet --no-pictures --out " + (d / "strict").string(), d);
+    EXPECT_EQ(strict.code, 2) << strict.err;
+    EXPECT_NE(strict.err.find("(an error with --strict)"), std::string::npos) << strict.err;
+    EXPECT_FALSE(fs::exists(d / "strict" / "summary.json"));
+    fs::remove_all(d);
+}
+
 }  // namespace
