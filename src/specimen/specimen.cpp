@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "io/csv_reader.hpp"
+#include "io/fnv1a.hpp"
 #include "io/history_table.hpp"
 #include "io/json_summary.hpp"
 #include "io/text_file.hpp"
@@ -41,10 +43,12 @@ void save_specimen(const Specimen& s, const std::filesystem::path& csv) {
         t.add_row({static_cast<double>(s.id[k]), s.x[k], s.y[k], s.radius[k], s.density[k],
                    static_cast<double>(s.group[k])});
     }
-    t.write(csv);
+    const std::string text = t.to_csv();
+    write_file_atomically(csv, text);
     nlohmann::json j = {{"format", "creepdem specimen 1"},
                         {"particles_file", csv.filename().string()},
                         {"particles", s.size()},
+                        {"particles_fnv1a", hash_hex(fnv1a_64(text))},  // ties the pair together (load_specimen)
                         {"thickness_m", s.thickness},
                         {"box_m", {s.x_min, s.y_min, s.x_max, s.y_max}},
                         {"genesis", s.genesis}};
@@ -63,21 +67,40 @@ Specimen load_specimen(const std::filesystem::path& csv) {
     try {
         if (j.at("format") != "creepdem specimen 1") throw InputError(fmt::format("{}: unknown format", json_path.string()));
         s.thickness = j.at("thickness_m").get<double>();
+        if (!(s.thickness > 0.0) || !std::isfinite(s.thickness))
+            throw InputError(fmt::format("{}: thickness_m: expected a finite number > 0, got {}", json_path.string(), s.thickness));
         const auto box = j.at("box_m").get<std::vector<double>>();
         if (box.size() != 4) throw InputError(fmt::format("{}: box_m must have 4 numbers", json_path.string()));
         s.x_min = box[0]; s.y_min = box[1]; s.x_max = box[2]; s.y_max = box[3];
+        for (double v : box)
+            if (!std::isfinite(v)) throw InputError(fmt::format("{}: box_m: expected finite numbers", json_path.string()));
+        if (!(s.x_max > s.x_min) || !(s.y_max > s.y_min))
+            throw InputError(fmt::format("{}: box_m: expected [x_min, y_min, x_max, y_max] with max > min", json_path.string()));
+        if (!j.contains("particles") || !j["particles"].is_number_unsigned())
+            throw InputError(fmt::format("{}: particles: expected the number of particles (an integer >= 0)", json_path.string()));
         s.genesis = j.value("genesis", nlohmann::json::object());
+        if (s.genesis.is_null()) s.genesis = nlohmann::json::object();
+        if (!s.genesis.is_object()) throw InputError(fmt::format("{}: genesis: expected an object", json_path.string()));
+        if (j.contains("particles_fnv1a") && !j["particles_fnv1a"].is_string())
+            throw InputError(fmt::format("{}: particles_fnv1a: expected a string", json_path.string()));
     } catch (const nlohmann::json::exception& e) {
         throw InputError(fmt::format("{}: {}", json_path.string(), e.what()));
     }
+    const std::string text = read_text_file(csv);
+    if (j.contains("particles_fnv1a") && j["particles_fnv1a"].get<std::string>() != hash_hex(fnv1a_64(text))) {
+        throw SpecimenOutOfStep(fmt::format("{} and {} are out of step: the CSV is not the one the JSON describes (a run "
+                                            "killed between writing them, or files from two specimens)",
+                                            csv.string(), json_path.string()));
+    }
     const std::vector<std::string> cols = {"id", "x", "y", "radius", "density", "group"};
-    const CsvTable t = read_csv(csv, cols);
+    const CsvTable t = parse_csv(text, csv.string(), cols);
     const auto id = t.column("id"), x = t.column("x"), y = t.column("y"), r = t.column("radius"),
                rho = t.column("density"), g = t.column("group");
     for (std::size_t k = 0; k < t.num_rows(); ++k) {
-        if (!(r[k] > 0.0) || !(rho[k] > 0.0) || !std::isfinite(x[k]) || !std::isfinite(y[k]) || id[k] < 0 ||
+        if (!(r[k] > 0.0) || !(rho[k] > 0.0) || !std::isfinite(r[k]) || !std::isfinite(rho[k]) || !std::isfinite(x[k]) ||
+            !std::isfinite(y[k]) || id[k] < 0 ||
             g[k] < 0 || id[k] != std::floor(id[k]) || g[k] != std::floor(g[k])) {
-            throw InputError(fmt::format("{}:{}: invalid particle (radius and density must be > 0, id and group "
+            throw InputError(fmt::format("{}:{}: invalid particle (radius and density must be finite and > 0, id and group "
                                          "non-negative integers, positions finite)", csv.string(), t.line_numbers[k]));
         }
         s.id.push_back(static_cast<std::uint32_t>(id[k]));

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/archive.hpp"
+#include "core/error.hpp"
 #include "engine/world.hpp"
 
 namespace creepdem {
@@ -30,6 +31,13 @@ struct Specimen {
     std::size_t size() const { return x.size(); }
     double width() const { return x_max - x_min; }
     double height() const { return y_max - y_min; }
+};
+
+/// A specimen's CSV and JSON that do not belong together (load_specimen); obtain_specimen makes the
+/// specimen again when it has the genesis to.
+class SpecimenOutOfStep : public InputError {
+public:
+    using InputError::InputError;
 };
 
 /// Checkpoints keep the specimen a run was made from (run/resume.hpp).

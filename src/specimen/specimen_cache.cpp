@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -12,13 +13,19 @@ namespace creepdem {
 
 Specimen obtain_specimen(const SpecimenDef& def, int threads, bool verbose) {
     if (std::filesystem::exists(def.file)) {
-        Specimen s = load_specimen(def.file);
-        const bool matches = !def.genesis || s.genesis.value("key", std::string{}) == genesis_key(*def.genesis);
-        if (matches) {
-            if (verbose) std::fprintf(stderr, "specimen: loaded %zu grains from %s\n", s.size(), def.file.string().c_str());
-            return s;
+        std::optional<Specimen> s;
+        try {
+            s = load_specimen(def.file);
+        } catch (const SpecimenOutOfStep& e) {
+            if (!def.genesis) throw;
+            std::fprintf(stderr, "specimen: %s; making it again\n", e.what());
         }
-        if (verbose) {
+        const bool matches = s && (!def.genesis || s->genesis.value("key", std::string{}) == genesis_key(*def.genesis));
+        if (matches) {
+            if (verbose) std::fprintf(stderr, "specimen: loaded %zu grains from %s\n", s->size(), def.file.string().c_str());
+            return *s;
+        }
+        if (verbose && s) {
             std::fprintf(stderr, "specimen: %s was made with other genesis settings; making it again\n",
                          def.file.string().c_str());
         }

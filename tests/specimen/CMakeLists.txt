@@ -1,3 +1,3 @@
 creepdem_add_tests(creepdem_tests_specimen unit test_dense_packing.cpp)
-creepdem_add_tests(creepdem_tests_genesis unit test_genesis.cpp)
+creepdem_add_tests(creepdem_tests_genesis unit test_genesis.cpp test_specimen_files.cpp)
 creepdem_add_tests(creepdem_tests_specimen_physics physics test_genesis_paper.cpp)
