@@ -184,6 +184,10 @@ public:
     void save_state(cereal::BinaryOutputArchive& archive) const;
     /// Reads what save_state wrote over this world, which keeps its contact rule and thread count.
     void load_state(cereal::BinaryInputArchive& archive);
+    /// A new test begins on this world as it is (a branch from a finished test's state): the clock and
+    /// the step count start again at 0 and the crack log empties; grains, contacts (broken bonds
+    /// included), walls and energies stay.
+    void begin_new_test();
 
     template <class M>
     ContactTable<M>& ball_table() { return std::get<ContactTable<M>>(ball_tables_); }

@@ -97,4 +97,12 @@ void BasicWorld<Models>::load_state(cereal::BinaryInputArchive& archive) {
     state_fields(archive);
 }
 
+template <class Models>
+void BasicWorld<Models>::begin_new_test() {
+    time_ = 0.0;
+    steps_ = 0;
+    cracks_.clear();
+    crack_counts_ = {};
+}
+
 }  // namespace creepdem

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
@@ -118,6 +119,21 @@ RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosi
     rock.area = sp.width() * sc.world.thickness;
     reset_gauges(rock);
     if (side_walls) add_confining_walls(rock);
+    if (sp.world_state) {
+        // A branch (docs/checkpoints.md "Branching"): the finished test's world over this set-up, which
+        // gave the same grains in the same order, the same walls and the contact rule.
+        const std::size_t walls = world.walls().size(), grains = world.particles().size();
+        std::istringstream in(*sp.world_state, std::ios::binary);
+        InArchive a(in);
+        world.load_state(a);
+        if (world.walls().size() != walls || world.particles().size() != grains) {
+            throw InputError(fmt::format("[specimen] state: the state has {} grains and {} walls, this test's set-up {} and {} "
+                                         "(a confining stress in one test and not in the other?)",
+                                         world.particles().size(), world.walls().size(), grains, walls));
+        }
+        world.begin_new_test();
+        reset_gauges(rock);  // strains from the state as it is
+    }
     check_runnable(world, sc);  // a timestep that is zero, or fixed above the critical one, is refused here
     return rock;
 }

@@ -32,6 +32,9 @@ struct CheckpointPolicy {
     std::uint64_t layout = 0;
     /// Opens the state: what `creepdem resume` needs to make the run again (run/resume.hpp).
     std::string run_header;
+    /// A completed run also writes DIR/final_state.bin: the run header and its final World
+    /// (World::save_state), which other tests start from ([specimen] state).
+    bool final_state = false;
 };
 
 struct CheckpointIdentity {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -164,6 +165,21 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
     if (options_.vtk) {
         s["outputs"]["vtk_series"] = {"particles.pvd", "contacts.pvd", "walls.pvd"};
         s["outputs"]["vtk_snapshots"] = snapshots_;
+    }
+    if (status == "completed" && options_.checkpoint && options_.checkpoint->final_state) {
+        std::ostringstream state(std::ios::binary);
+        {
+            OutArchive a(state);
+            world.save_state(a);
+        }
+        std::ostringstream file(std::ios::binary);
+        {
+            OutArchive a(file);
+            a(options_.checkpoint->run_header, std::move(state).str());
+        }
+        write_checkpoint_file(options_.dir / "final_state.bin", {options_.checkpoint->layout, options_.checkpoint->scenario_hash},
+                              std::move(file).str());
+        s["outputs"]["final_state"] = "final_state.bin";
     }
     write_json_atomically(options_.dir / "summary.json", s);
 }

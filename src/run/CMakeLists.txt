@@ -2,4 +2,5 @@
 target_sources(creepdem_run PRIVATE
   run_scenario.cpp
   resume.cpp
+  branch.cpp
 )

@@ -12,6 +12,7 @@
 #include "protocols/settle.hpp"
 #include "protocols/uniaxial.hpp"
 #include "record/run_recorder.hpp"
+#include "run/branch.hpp"
 #include "run/resume.hpp"
 #include "run/run_header.hpp"
 #include "specimen/random_placement.hpp"
@@ -57,14 +58,15 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
         check_runnable(world, scenario);
         return run_settle(scenario, world, options);
     }
-    const Specimen specimen = overrides.specimen ? *overrides.specimen
-                                                 : obtain_specimen(*scenario.specimen, scenario.world.threads, overrides.progress);
+    const Specimen specimen = overrides.specimen        ? *overrides.specimen
+                              : scenario.specimen->state ? branch_specimen(scenario)
+                                                         : obtain_specimen(*scenario.specimen, scenario.world.threads, overrides.progress);
     // Tests on a specimen save themselves (docs/checkpoints.md): periodically, and when interrupted.
     const std::filesystem::path checkpoint = checkpoint_path(scenario.output.dir);
     RunHeader header{scenario.file, scenario.text, scenario.overrides, overrides.max_steps.value_or(0), overrides.pictures,
                      specimen};
     options.checkpoint = CheckpointPolicy{checkpoint, scenario.output.checkpoint_every, scenario_identity(scenario),
-                                          checkpoint_layout(), to_bytes(header)};
+                                          checkpoint_layout(), to_bytes(header), scenario.output.final_state};
     int code = run_test(scenario, specimen, options);
     if (overrides.strict && code == kExitOk) {
         const auto summary = nlohmann::json::parse(read_text_file(scenario.output.dir / "summary.json"));

@@ -185,6 +185,15 @@ void read_brazilian(TableReader& t, Scenario& s) {
 
 void read_specimen(TableReader& t, Scenario& s) {
     SpecimenDef d;
+    if (t.has("state")) {
+        // A branch of a finished test: its specimen, world and contact models come with the state.
+        d.state = t.string("state");
+        for (const char* other : {"file", "genesis"})
+            if (t.has(other)) t.fail(other, "give either state (a finished test's final_state.bin) or file, not both");
+        t.finish();
+        s.specimen = d;
+        return;
+    }
     d.file = t.string("file");
     if (auto g = t.optional_table("genesis")) {
         GenesisDef gd;
@@ -257,6 +266,7 @@ void read_output(TableReader& t, Scenario& s) {
     o.vtk = t.boolean_or("vtk", true);
     o.flush_seconds = t.number_or("flush_seconds", 10.0, Range::positive());
     o.checkpoint_every = t.number_or("checkpoint_every", o.checkpoint_every, Range::non_negative());
+    o.final_state = t.boolean_or("final_state", o.final_state);
     t.finish();
 }
 

@@ -122,6 +122,9 @@ struct OutputDef {
     /// Wall-clock seconds between checkpoints of a test on a specimen (docs/checkpoints.md); 0 = only
     /// when interrupted.
     double checkpoint_every = 600.0;
+    /// A completed test on a specimen writes DIR/final_state.bin, which other tests can start from
+    /// ([specimen] state, docs/checkpoints.md "Branching").
+    bool final_state = false;
 };
 
 struct Scenario {

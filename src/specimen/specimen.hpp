@@ -8,6 +8,7 @@
 // report). Both are written atomically.
 
 #include <cstdint>
+#include <memory>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct Specimen {
     std::vector<double> x, y, radius, density;        ///< [m], [m], [m], [kg/m^3]
     std::vector<std::uint32_t> group;
     nlohmann::json genesis;                           ///< how it was made (report, parameters)
+    /// A specimen taken from a finished test (`[specimen] state`, docs/checkpoints.md "Branching"): the
+    /// world as that test left it (World::save_state bytes), loaded over the rock when it is set up.
+    std::shared_ptr<const std::string> world_state;
 
     std::size_t size() const { return x.size(); }
     double width() const { return x_max - x_min; }
@@ -49,6 +53,11 @@ void serialize(Archive& a, Specimen& s) {
     if constexpr (!Archive::is_loading::value) genesis = nlohmann::json::to_cbor(s.genesis);
     raw_vector(a, genesis);
     if constexpr (Archive::is_loading::value) s.genesis = nlohmann::json::from_cbor(genesis);
+    bool branched = s.world_state != nullptr;
+    a(branched);
+    std::string state = branched ? *s.world_state : std::string();
+    if (branched) a(state);
+    if constexpr (Archive::is_loading::value) s.world_state = branched ? std::make_shared<const std::string>(std::move(state)) : nullptr;
 }
 
 /// Grains of `world` (all particles), with the box of the walls or of the particles' extent.

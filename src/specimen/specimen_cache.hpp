@@ -14,6 +14,9 @@ namespace creepdem {
 struct SpecimenDef {
     std::filesystem::path file;          ///< particles CSV of the specimen (see specimen/specimen.hpp)
     std::optional<GenesisDef> genesis;   ///< how to make it when the file does not exist (or is stale)
+    /// Or: the final state of another test (DIR/final_state.bin), whose grains, contacts and walls this
+    /// test starts from (run/branch.hpp).
+    std::optional<std::filesystem::path> state;
 };
 
 /// Loads def.file if it exists and matches def.genesis (or no genesis is given); otherwise runs genesis

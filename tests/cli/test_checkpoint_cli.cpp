@@ -225,3 +225,51 @@ TEST(Checkpoints, SettleStopsOnSigintWithItsOutputs) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Checkpoints, BranchStartsFromTheStateAFinishedTestLeft) {
+    // A creep stage at 4 MPa in physical time leaves final_state.bin; a uniaxial test branched from it
+    // starts loaded at 4 MPa, with the source's broken bonds and creep and a crack log of its own.
+    const creepdem::test::ScratchDir scratch("checkpoint");
+    const fs::path d = scratch.path();
+    const std::string material = head("source", "creep_group_radius = 0.48e-3\n") + creep_table(1.0);
+    write(d / "source.toml", material + "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\n"
+                                        "solver = \"implicit\"\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n"
+                                        "[output]\nfinal_state = true\n");
+    const Exit source = creepdem({"run", "source.toml", "--out", "source", "--quiet", "--no-pictures"}, d);
+    ASSERT_EQ(source.code, 0) << source.err;
+    ASSERT_TRUE(fs::exists(d / "source" / "final_state.bin"));
+
+    std::string branch = material;
+    const auto at = branch.find("file = \"tiny.csv\"");
+    branch.replace(at, branch.find("[contacts]") - at, "state = \"source/final_state.bin\"\n");
+    write(d / "branch.toml", branch + "[protocol]\nkind = \"uniaxial\"\nstrain_rate = 2.0\nmax_strain = 0.004\n"
+                                      "[output]\nhistory_every = 100\n");
+    const Exit ucs = creepdem({"run", "branch.toml", "--out", "branch", "--quiet", "--no-pictures"}, d);
+    ASSERT_EQ(ucs.code, 0) << ucs.err;
+    const std::string history = slurp(d / "branch" / "history.csv");
+    const std::string header = history.substr(0, history.find('\n'));
+    std::size_t column = 0;
+    for (std::size_t p = 0; p < header.find("axial_stress"); ++p) column += header[p] == ',';
+    std::string first = history.substr(history.find('\n') + 1);
+    first = first.substr(0, first.find('\n'));
+    std::size_t p = 0;
+    for (std::size_t c = 0; c < column; ++c) p = first.find(',', p) + 1;
+    const double stress = std::stod(first.substr(p));
+    EXPECT_NEAR(stress, 4e6, 0.05 * 4e6) << "the branch starts under the source's last load";
+    EXPECT_EQ(first.substr(0, 2), "0,") << "its clock starts at step 0";
+    const auto summary = nlohmann::json::parse(slurp(d / "branch" / "summary.json"));
+    const auto source_summary = nlohmann::json::parse(slurp(d / "source" / "summary.json"));
+    EXPECT_EQ(summary["results"]["creep_contacts"], source_summary["results"]["creep_contacts"]);
+
+    // Another material cannot continue this state.
+    std::string other = branch;
+    other.replace(other.find("tensile_strength = 30e6"), 23, "tensile_strength = 20e6");
+    write(d / "other.toml", other + "[protocol]\nkind = \"uniaxial\"\n");
+    const Exit refused = creepdem({"run", "other.toml", "--out", "other", "--quiet"}, d);
+    EXPECT_EQ(refused.code, 2);
+    EXPECT_NE(refused.err.find("the [contacts] tables differ"), std::string::npos) << refused.err;
+}
+
+}  // namespace
