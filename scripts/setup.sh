@@ -8,7 +8,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libeigen3-dev libcereal-dev libopenmpi-dev openmpi-bin
   libcairo2-dev libfontconfig-dev fonts-dejavu-core gnuplot-nox
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-vtk9
 )
 
 missing=()

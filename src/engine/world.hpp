@@ -165,8 +165,12 @@ public:
     /// Mean unbalanced force / mean contact force (PFC "average ratio"); +inf if particles are
     /// pushed (gravity) but no contact carries force, 0 if nothing is loaded at all.
     double unbalanced_force_ratio() const;
-    /// Calls f(ContactView) for every contact carrying force, in a fixed order.
-    void for_each_contact(const std::function<void(const ContactView&)>& f) const;
+    /// Which contacts for_each_contact shows: those carrying force, or also the bonds that carry none
+    /// (yet: the initial network before the first step).
+    enum class ContactsShown { loaded, loaded_and_bonds };
+    /// Calls f(ContactView) for every contact carrying force (and every bond, with loaded_and_bonds), in a fixed order.
+    void for_each_contact(const std::function<void(const ContactView&)>& f,
+                          ContactsShown shown = ContactsShown::loaded) const;
     double kinetic_energy() const;
     /// Every crack (broken bond) so far, in order of occurrence (step, then the model list's table order,
     /// then contact order): the same list for any thread count.

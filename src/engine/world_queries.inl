@@ -108,15 +108,17 @@ double BasicWorld<Models>::unbalanced_force_ratio() const {
 }
 
 template <class Models>
-void BasicWorld<Models>::for_each_contact(const std::function<void(const ContactView&)>& f) const {
+void BasicWorld<Models>::for_each_contact(const std::function<void(const ContactView&)>& f, ContactsShown shown) const {
     for_each_table(ball_tables_, [&](auto model, const auto& t) {
+        using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto [i, j] = t.pair[k];
             const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
             const double dist = std::hypot(dx, dy);
             const double overlap = p_.radius[i] + p_.radius[j] - dist;
             const auto& s = t.state[k];
-            if (s.fn == 0.0 && s.fs == 0.0) continue;
+            const bool bond = shown == ContactsShown::loaded_and_bonds && M::persists(s);
+            if (s.fn == 0.0 && s.fs == 0.0 && !bond) continue;
             const double nx = dx / dist, ny = dy / dist;
             const double a = p_.radius[i] - 0.5 * overlap;
             f({i, j, false, model, nx, ny, overlap, s.fn, s.fs, p_.x[i] + a * nx, p_.y[i] + a * ny});

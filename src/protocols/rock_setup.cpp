@@ -118,6 +118,9 @@ RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosi
     }
     rock.area = sp.width() * sc.world.thickness;
     reset_gauges(rock);
+    // Before the side walls: their contacts are found at the first step, as they always were (a search
+    // here would move the confined tests' results by rounding).
+    check_runnable(world, sc);  // a timestep that is zero, or fixed above the critical one, is refused here
     if (side_walls) add_confining_walls(rock);
     if (sp.world_state) {
         // A branch (docs/checkpoints.md "Branching"): the finished test's world over this set-up, which
@@ -134,7 +137,6 @@ RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosi
         world.begin_new_test();
         reset_gauges(rock);  // strains from the state as it is
     }
-    check_runnable(world, sc);  // a timestep that is zero, or fixed above the critical one, is refused here
     return rock;
 }
 

@@ -60,14 +60,20 @@ void RunRecorder::sample(const World& world, const std::vector<double>& protocol
 
 void RunRecorder::snapshot(const World& world) {
     if (!options_.vtk) return;
-    const auto files = write_world_vtk(world, options_.dir / "vtk", snapshots_++);
+    if (x_first_.size() != world.particles().size()) {  // displacements from the first snapshot
+        x_first_ = world.particles().x;
+        y_first_ = world.particles().y;
+    }
+    const auto files = write_world_vtk(world, options_.dir / "vtk", snapshots_++, x_first_, y_first_);
     particles_pvd_.add(world.time(), std::filesystem::path("vtk") / files.particles);
     contacts_pvd_.add(world.time(), std::filesystem::path("vtk") / files.contacts);
     walls_pvd_.add(world.time(), std::filesystem::path("vtk") / files.walls);
+    cracks_pvd_.add(world.time(), std::filesystem::path("vtk") / files.cracks);
     // The series files are rewritten with each snapshot: they always list complete files only.
     particles_pvd_.write(options_.dir / "particles.pvd");
     contacts_pvd_.write(options_.dir / "contacts.pvd");
     walls_pvd_.write(options_.dir / "walls.pvd");
+    cracks_pvd_.write(options_.dir / "cracks.pvd");
 }
 
 void RunRecorder::save_state(OutArchive& a) const {
@@ -80,7 +86,8 @@ void RunRecorder::save_state(OutArchive& a) const {
     for (auto& c : columns) raw_vector(a, c);
     std::uint64_t snapshots = snapshots_;
     a(snapshots);
-    for (const PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_}) {
+    a(x_first_, y_first_);
+    for (const PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_, &cracks_pvd_}) {
         std::uint64_t n = s->size();
         a(n);
         for (const auto& e : s->entries()) a(e.time, e.file.generic_string());
@@ -97,7 +104,8 @@ void RunRecorder::load_state(InArchive& a) {
     std::uint64_t snapshots = 0;
     a(snapshots);
     snapshots_ = snapshots;
-    for (PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_}) {
+    a(x_first_, y_first_);
+    for (PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_, &cracks_pvd_}) {
         std::uint64_t n = 0;
         a(n);
         std::vector<PvdSeries::Entry> entries(n);
@@ -163,7 +171,7 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
     s["outputs"] = {{"history", "history.csv"}, {"history_rows", history_.num_rows()}, {"cracks", "cracks.csv"}};
     s["cracks"] = {{"tension", world.crack_counts().tension}, {"shear", world.crack_counts().shear}};
     if (options_.vtk) {
-        s["outputs"]["vtk_series"] = {"particles.pvd", "contacts.pvd", "walls.pvd"};
+        s["outputs"]["vtk_series"] = {"particles.pvd", "contacts.pvd", "walls.pvd", "cracks.pvd"};
         s["outputs"]["vtk_snapshots"] = snapshots_;
     }
     if (status == "completed" && options_.checkpoint && options_.checkpoint->final_state) {

@@ -73,7 +73,8 @@ private:
     RecorderOptions options_;
     HistoryTable history_;
     PeriodicFlusher flusher_;
-    PvdSeries particles_pvd_, contacts_pvd_, walls_pvd_;
+    PvdSeries particles_pvd_, contacts_pvd_, walls_pvd_, cracks_pvd_;
+    std::vector<double> x_first_, y_first_;  // positions at the first snapshot (the displacement's reference)
     std::size_t snapshots_ = 0;
     std::unique_ptr<ProgressReporter> progress_;
     double start_s_;

@@ -30,14 +30,23 @@ void append_world_history(const World& world, std::vector<double>& row) {
     }
 }
 
-SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& dir, std::size_t index) {
+SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& dir, std::size_t index,
+                              std::span<const double> x_ref, std::span<const double> y_ref) {
     const ParticleStore& p = world.particles();
     SnapshotFiles files{vtk_snapshot_name("particles", index), vtk_snapshot_name("contacts", index),
-                        vtk_snapshot_name("walls", index)};
+                        vtk_snapshot_name("walls", index), vtk_snapshot_name("cracks", index)};
     {
         std::vector<std::int32_t> group(p.group.begin(), p.group.end()), id(p.id.begin(), p.id.end());
+        std::vector<double> ux(p.size(), 0.0), uy(p.size(), 0.0);
+        if (x_ref.size() == p.size() && y_ref.size() == p.size()) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                ux[i] = p.x[i] - x_ref[i];
+                uy[i] = p.y[i] - y_ref[i];
+            }
+        }
         ParticleSnapshot snap{p.x, p.y, {}};
         snap.fields.push_back({"radius", 1, p.radius});
+        snap.fields.push_back(vtk_vector_field("displacement", ux, uy));
         snap.fields.push_back(vtk_vector_field("velocity", p.vx, p.vy));
         snap.fields.push_back({"angular_velocity", 1, p.omega});
         snap.fields.push_back({"group", 1, group});
@@ -45,9 +54,11 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
         write_particles_vtp(dir / files.particles, snap);
     }
     {
-        std::vector<double> x0, y0, x1, y1, fn, fs;
+        std::vector<double> x0, y0, x1, y1, fn, fs, nx, ny;
         std::vector<std::int32_t> model, wall;
         world.for_each_contact([&](const ContactView& c) {
+            nx.push_back(c.nx);
+            ny.push_back(c.ny);
             x1.push_back(p.x[c.with_wall ? c.i : c.j]);
             y1.push_back(p.y[c.with_wall ? c.i : c.j]);
             x0.push_back(c.with_wall ? c.cx : p.x[c.i]);
@@ -56,10 +67,11 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
             fs.push_back(c.fs);
             model.push_back(static_cast<std::int32_t>(c.model));
             wall.push_back(c.with_wall ? 1 : 0);
-        });
+        }, World::ContactsShown::loaded_and_bonds);  // frame 0 shows the bonded network before any force
         LineSnapshot snap{x0, y0, x1, y1, {}};
         snap.fields.push_back({"normal_force", 1, fn});
         snap.fields.push_back({"shear_force", 1, fs});
+        snap.fields.push_back(vtk_vector_field("normal", nx, ny));
         snap.fields.push_back({"model", 1, model});
         snap.fields.push_back({"with_wall", 1, wall});
         write_lines_vtp(dir / files.contacts, snap);
@@ -77,6 +89,33 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
         LineSnapshot snap{x0, y0, x1, y1, {}};
         snap.fields.push_back(vtk_vector_field("force", fx, fy));
         write_lines_vtp(dir / files.walls, snap);
+    }
+    {
+        // Every crack so far, one point each at its contact point (a ParaView time series shows them
+        // accumulate): type 1 = tension, 2 = shear (engine/crack.hpp).
+        const auto& cracks = world.cracks();
+        std::vector<double> x, y, time, step, angle, length, stress, strength;
+        std::vector<std::int32_t> type;
+        for (const Crack& c : cracks) {
+            x.push_back(c.x);
+            y.push_back(c.y);
+            time.push_back(c.time);
+            step.push_back(static_cast<double>(c.step));
+            angle.push_back(c.angle_deg);
+            length.push_back(c.length);
+            stress.push_back(c.stress);
+            strength.push_back(c.strength);
+            type.push_back(static_cast<std::int32_t>(c.type));
+        }
+        ParticleSnapshot snap{x, y, {}};
+        snap.fields.push_back({"type", 1, type});
+        snap.fields.push_back({"time", 1, time});
+        snap.fields.push_back({"step", 1, step});
+        snap.fields.push_back({"angle_deg", 1, angle});
+        snap.fields.push_back({"length", 1, length});
+        snap.fields.push_back({"stress", 1, stress});
+        snap.fields.push_back({"strength", 1, strength});
+        write_particles_vtp(dir / files.cracks, snap);
     }
     return files;
 }
