@@ -1,6 +1,7 @@
 #include "sweep/sweep_runner.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -66,8 +67,14 @@ bool point_is_done(const PreparedPoint& p, const std::string& base_text, PointOu
     } catch (const std::exception&) {
         return false;
     }
+    // The same inputs: the base text and the point's own overrides. Its specimen file is left out: it
+    // follows from them, and its path depends on how --out was spelled.
+    auto own = [](std::vector<std::string> o) {
+        std::erase_if(o, [](const std::string& x) { return x.starts_with("specimen.file="); });
+        return o;
+    };
     const auto overrides = s.value("overrides", std::vector<std::string>{});
-    const bool same = overrides == p.overrides && s.contains("scenario") && s["scenario"].value("text", "") == base_text;
+    const bool same = own(overrides) == own(p.overrides) && s.contains("scenario") && s["scenario"].value("text", "") == base_text;
     const std::string status = s.value("status", "");
     if (!same || (status != "completed" && status != "failed")) return false;
     outcome.status = status;
@@ -298,9 +305,16 @@ void write_plot(const SweepDef& def, const std::vector<PointOutcome>& outcomes, 
         std::fprintf(stderr, "sweep: no point has a value of %s yet: no plot\n", def.plot_y->c_str());
         return;
     }
+    // Axis numbers of a few digits: values like 4.5e-4 m are shown in units of 1e-3 (gnuplot's ticks
+    // would read 0.00045, 0.00045, ...).
+    double largest = 0.0;
+    for (double v : s.x) largest = std::max(largest, std::abs(v));
+    const int decade = largest > 0.0 ? static_cast<int>(std::floor(std::log10(largest) / 3.0)) * 3 : 0;
+    for (double& v : s.x) v /= std::pow(10.0, decade);
     LinePlot plot;
     plot.title = fmt::format("{}: {} against {}", def.file.stem().string(), *def.plot_y, *def.plot_x);
-    plot.x_label = *def.plot_x;
+    plot.x_label = decade == 0 ? *def.plot_x : fmt::format("{} [1e{}]", *def.plot_x, decade);
+    plot.key_position = "left top";
     plot.y_label = *def.plot_y;
     plot.series = {s};
     render_png(plot, png);

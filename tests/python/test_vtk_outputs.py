@@ -34,7 +34,8 @@ def series(run, name):
 def test_vtk_files_open_in_vtk_with_the_documented_arrays(tmp_path, specimen_dir):
     d = tiny_rock(specimen_dir / "tiny.csv")
     d["protocol"]["stop_fraction"] = 0.9
-    d["output"] = {"history_every": 100, "vtk": True, "snapshot_every": 20000}
+    d["protocol"]["strain_rate"] = 2.0
+    d["output"] = {"history_every": 100, "vtk": True, "snapshot_every": 5000}
     sc = creepdem.scenario_from_dict(d)
     run = tmp_path / "run"
     assert creepdem.run_scenario(sc, out_dir=run, pictures=False) == 0
