@@ -18,7 +18,7 @@ endfunction()
 set(CREEPDEM_TESTS_COMPILED_ALONE
   test_wing_cracks.cpp test_burgers_exponential.cpp test_linear_model.cpp test_parallel_bond.cpp
   test_smooth_joint.cpp test_flaw_scenario.cpp test_cli_calibrate_creep.cpp test_parallel_bond_world.cpp
-  test_smooth_joint_world.cpp)
+  test_smooth_joint_world.cpp test_run_cli.cpp test_checkpoint_cli.cpp test_sweep_cli.cpp test_sweep_definition.cpp)
 
 function(creepdem_add_tests name label)
   add_executable(${name} ${ARGN})
@@ -27,7 +27,8 @@ function(creepdem_add_tests name label)
   # Files whose anonymous-namespace helpers share a name with a neighbour's are compiled alone.
   set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   foreach(file ${ARGN})
-    if(file IN_LIST CREEPDEM_TESTS_COMPILED_ALONE)
+    get_filename_component(file_name ${file} NAME)
+    if(file_name IN_LIST CREEPDEM_TESTS_COMPILED_ALONE)
       set_source_files_properties(${file} PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
     endif()
   endforeach()
@@ -56,7 +57,6 @@ add_subdirectory(protocols)
 add_subdirectory(analysis)
 add_subdirectory(compile_checks)
 add_subdirectory(regression)
-add_subdirectory(sweep)
 if(CREEPDEM_PYTHON)
   add_subdirectory(python)
 endif()

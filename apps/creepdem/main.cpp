@@ -2,13 +2,18 @@
 // (0 ok, 1 simulation failure, 2 input error, 130 interrupted with the state saved).
 
 #include <cstdio>
+#include <algorithm>
 #include <exception>
 #include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "core/error.hpp"
+#include "core/excerpt.hpp"
 #include "core/interrupt.hpp"
 
 int main(int argc, char** argv) {
@@ -32,6 +37,14 @@ int main(int argc, char** argv) {
     cli::register_compose(app, action);
     cli::register_crack_pattern(app, action);
 
+    // An unknown command is named, with the nearest one (CLI11 would say only "A subcommand is required").
+    std::vector<std::string> names;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) names.push_back(sub->get_name());
+    if (argc >= 2 && argv[1][0] != '-' && std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+        std::fprintf(stderr, "creepdem: error: unknown command '%s'; did you mean '%s'? Commands: %s\n",
+                     excerpt(argv[1]).c_str(), cli::nearest(argv[1], names).c_str(), fmt::format("{}", fmt::join(names, ", ")).c_str());
+        return kExitInputError;
+    }
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

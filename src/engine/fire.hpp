@@ -32,7 +32,6 @@
 #include <optional>
 #include <vector>
 
-#include "core/archive.hpp"
 #include "engine/world.hpp"
 
 namespace creepdem {
@@ -87,13 +86,6 @@ struct FirePlaten {
     /// convergence test like the platen's.
     std::vector<FireSideWall> side_walls = {};
 };
-
-/// Checkpoints (core/archive.hpp).
-template <class Archive>
-void serialize(Archive& a, FirePlaten& p) {
-    raw_all(a, p.wall, p.applied_force_y, p.axial_stiffness, p.base_wall, p.coarse_interval, p.coarse_gain, p.collapse_y);
-    raw_vector(a, p.side_walls);
-}
 
 struct FireResult {
     bool converged = false;

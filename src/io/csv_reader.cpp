@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/excerpt.hpp"
 #include "io/text_file.hpp"
 
 namespace creepdem {
@@ -50,8 +51,8 @@ ParsedNumber parse_number(std::string_view field) {
 
 std::string describe_bad_field(std::string_view field, std::errc error) {
     if (field.empty()) return "an empty field";
-    if (error == std::errc::result_out_of_range) return fmt::format("'{}' (out of the range of a double)", field);
-    return fmt::format("'{}'", field);
+    if (error == std::errc::result_out_of_range) return fmt::format("'{}' (out of the range of a double)", excerpt(field));
+    return fmt::format("'{}'", excerpt(field));
 }
 
 }  // namespace
@@ -63,7 +64,7 @@ bool CsvTable::has_column(std::string_view name) const {
 std::span<const double> CsvTable::column(std::string_view name) const {
     const auto it = std::find(names.begin(), names.end(), name);
     if (it == names.end()) {
-        throw InputError(fmt::format("{}: no column '{}'; the header has: {}", source, name, fmt::join(names, ", ")));
+        throw InputError(fmt::format("{}: no column '{}'; the header has: {}", source, name, excerpt(fmt::format("{}", fmt::join(names, ", ")), 200)));
     }
     return columns[static_cast<std::size_t>(it - names.begin())];
 }
@@ -96,7 +97,7 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::span<con
                 }
                 if (table.has_column(name)) {
                     throw InputError(fmt::format("{}:{}: column '{}' appears twice in the header", source,
-                                                 line_number, name));
+                                                 line_number, excerpt(name)));
                 }
                 table.names.emplace_back(name);
             }
@@ -107,13 +108,13 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::span<con
         if (fields.size() != table.names.size()) {
             throw InputError(fmt::format("{}:{}: expected {} field{} ({}), got {}", source, line_number,
                                          table.names.size(), table.names.size() == 1 ? "" : "s",
-                                         fmt::join(table.names, ", "), fields.size()));
+                                         excerpt(fmt::format("{}", fmt::join(table.names, ", ")), 200), fields.size()));
         }
         for (std::size_t c = 0; c < fields.size(); ++c) {
             const auto number = parse_number(fields[c]);
             if (number.error != std::errc{}) {
                 throw InputError(fmt::format("{}:{}: column '{}': expected a number, got {}", source, line_number,
-                                             table.names[c], describe_bad_field(fields[c], number.error)));
+                                             excerpt(table.names[c]), describe_bad_field(fields[c], number.error)));
             }
             table.columns[c].push_back(number.value);
         }
@@ -126,7 +127,7 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::span<con
     for (const auto& name : required_columns) {
         if (!table.has_column(name)) {
             throw InputError(fmt::format("{}:{}: missing required column '{}'; the header has: {}", source,
-                                         header_line, name, fmt::join(table.names, ", ")));
+                                         header_line, name, excerpt(fmt::format("{}", fmt::join(table.names, ", ")), 200)));
         }
     }
     if (table.num_rows() == 0) {

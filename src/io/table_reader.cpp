@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/excerpt.hpp"
 
 namespace creepdem {
 
@@ -147,7 +148,7 @@ std::string TableReader::choice(std::string_view key, const std::vector<std::str
     for (const auto& c : choices)
         if (c == v) return v;
     throw InputError(fmt::format("{}: {}: '{}' is not allowed; expected one of: {}", where(table_->get(key)),
-                                 key_name(key), v, fmt::join(choices, ", ")));
+                                 key_name(key), excerpt(v), fmt::join(choices, ", ")));
 }
 
 std::string TableReader::choice_or(std::string_view key, std::string fallback, const std::vector<std::string>& choices) {

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/archive.hpp"
 #include "engine/world.hpp"
 #include "io/history_table.hpp"
 #include "protocols/creep_stages.hpp"

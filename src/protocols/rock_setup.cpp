@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "core/archive.hpp"
 #include "core/error.hpp"
 #include "protocols/flaws.hpp"
 

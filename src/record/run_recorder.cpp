@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/archive.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "engine/crack.hpp"

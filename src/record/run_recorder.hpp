@@ -14,7 +14,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/archive.hpp"
 #include "engine/world.hpp"
 #include "io/history_table.hpp"
 #include "io/periodic_flusher.hpp"
@@ -56,8 +55,8 @@ public:
                 const std::string& message = {});
 
     /// Checkpoints: the history rows, the snapshot count and the .pvd series.
-    void save_state(OutArchive& archive) const;
-    void load_state(InArchive& archive);
+    void save_state(cereal::BinaryOutputArchive& archive) const;
+    void load_state(cereal::BinaryInputArchive& archive);
     /// Marks the results as not physical (summary.json "suspect": true, with the reasons; on stderr).
     void mark_suspect(const std::string& reason);
     [[nodiscard]] const std::vector<std::string>& suspect_reasons() const { return suspect_; }

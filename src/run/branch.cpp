@@ -46,17 +46,8 @@ double confining_stress(const Scenario& s) {
 
 Specimen branch_specimen(const Scenario& branch) {
     const std::filesystem::path file = *branch.specimen->state;
-    const CheckpointContents contents = read_checkpoint_file(file, checkpoint_layout());
-    RunHeader header;
-    auto world = std::make_shared<std::string>();
-    try {
-        std::pair<std::string, std::string> parts;
-        from_bytes(contents.state, parts);
-        from_bytes(parts.first, header);
-        *world = std::move(parts.second);
-    } catch (const cereal::Exception& e) {
-        throw InputError(fmt::format("{}: corrupt: its state does not read back ({})", file.string(), e.what()));
-    }
+    RunFile run = read_run_file(file);
+    RunHeader& header = run.header;
     const Scenario source = parse_scenario(header.text, header.file, header.overrides);
     const toml::table a = table_of(header.text, header.file, header.overrides);
     const toml::table b = table_of(branch.text, branch.file, branch.overrides);
@@ -71,7 +62,7 @@ Specimen branch_specimen(const Scenario& branch) {
     if (viscosity_divisor(source) != viscosity_divisor(branch)) differs("the creep time scales (viscosities divided by k)");
     if ((confining_stress(source) > 0.0) != (confining_stress(branch) > 0.0)) differs("the side walls (confinement)");
     Specimen s = std::move(header.specimen);
-    s.world_state = std::move(world);
+    s.world_state = std::move(run.rest);
     return s;
 }
 

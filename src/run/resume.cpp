@@ -53,21 +53,27 @@ std::uint64_t checkpoint_layout() {
     return fnv1a_64(sizes);
 }
 
-int resume_run(const std::filesystem::path& out_dir, const RunOverrides& overrides) {
-    const std::filesystem::path file = checkpoint_path(out_dir);
+RunFile read_run_file(const std::filesystem::path& file) {
     const CheckpointContents contents = read_checkpoint_file(file, checkpoint_layout());
-    RunHeader header;
-    auto test_state = std::make_shared<std::string>();
+    RunFile f{contents.scenario_hash, {}, std::make_shared<std::string>()};
     try {
         std::pair<std::string, std::string> parts;
         from_bytes(contents.state, parts);
-        from_bytes(parts.first, header);
-        *test_state = std::move(parts.second);
+        from_bytes(parts.first, f.header);
+        *f.rest = std::move(parts.second);
     } catch (const cereal::Exception& e) {
         throw InputError(fmt::format("{}: corrupt: its state does not read back ({})", file.string(), e.what()));
     }
+    return f;
+}
+
+int resume_run(const std::filesystem::path& out_dir, const RunOverrides& overrides) {
+    const std::filesystem::path file = checkpoint_path(out_dir);
+    RunFile run = read_run_file(file);
+    RunHeader& header = run.header;
+    std::shared_ptr<std::string> test_state = std::move(run.rest);
     Scenario scenario = parse_scenario(header.text, header.file, header.overrides);
-    if (scenario_identity(scenario) != contents.scenario_hash)
+    if (scenario_identity(scenario) != run.scenario_hash)
         throw InputError(fmt::format("{}: its scenario record does not match its header", file.string()));
     RunOverrides o = overrides;
     o.out_dir = out_dir;

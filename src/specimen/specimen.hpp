@@ -15,7 +15,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/archive.hpp"
 #include "core/error.hpp"
 #include "engine/world.hpp"
 
@@ -43,22 +42,6 @@ class SpecimenOutOfStep : public InputError {
 public:
     using InputError::InputError;
 };
-
-/// Checkpoints keep the specimen a run was made from (run/resume.hpp).
-template <class Archive>
-void serialize(Archive& a, Specimen& s) {
-    raw_all(a, s.thickness, s.x_min, s.y_min, s.x_max, s.y_max);
-    a(s.id, s.x, s.y, s.radius, s.density, s.group);
-    std::vector<std::uint8_t> genesis;  // CBOR: every double exactly
-    if constexpr (!Archive::is_loading::value) genesis = nlohmann::json::to_cbor(s.genesis);
-    raw_vector(a, genesis);
-    if constexpr (Archive::is_loading::value) s.genesis = nlohmann::json::from_cbor(genesis);
-    bool branched = s.world_state != nullptr;
-    a(branched);
-    std::string state = branched ? *s.world_state : std::string();
-    if (branched) a(state);
-    if constexpr (Archive::is_loading::value) s.world_state = branched ? std::make_shared<const std::string>(std::move(state)) : nullptr;
-}
 
 /// Grains of `world` (all particles), with the box of the walls or of the particles' extent.
 Specimen specimen_from_world(const World& world, double x_min, double y_min, double x_max, double y_max);

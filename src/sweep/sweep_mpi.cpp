@@ -73,15 +73,12 @@ std::string receive_text(int from, int tag, int& source) {
 
 int hand_out(const SweepDef& def, const SweepOptions& options, const std::vector<PreparedPoint>& points, int ranks) {
     ensure_directory(options.out);
-    const std::string base_text = read_text_file(def.base);
     std::vector<PointOutcome> outcomes(points.size());
-    std::vector<const PreparedPoint*> todo;
-    for (std::size_t k = 0; k < points.size(); ++k) {
-        if (!points[k].invalid.empty()) outcomes[k] = {"failed", points[k].invalid, nlohmann::json::object(), 0.0};
-        else if (!point_is_done(points[k], base_text, outcomes[k])) todo.push_back(&points[k]);
-    }
+    std::size_t done_before = 0;
+    const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before);
     if (options.progress)
-        std::fprintf(stderr, "sweep: %zu points, %zu to run on %d ranks\n", points.size(), todo.size(), ranks - 1);
+        std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run on %d ranks\n", points.size(), done_before,
+                     todo.size(), ranks - 1);
     make_specimens(todo, def, options);
     std::size_t next = 0;
     int working = ranks - 1;
@@ -98,13 +95,7 @@ int hand_out(const SweepDef& def, const SweepOptions& options, const std::vector
         if (task == 0) --working;
         send_text(std::string(reinterpret_cast<const char*>(&task), sizeof task), from, kTagTask);
     }
-    write_sweep_outputs(def, options, outcomes);
-    if (interrupt_requested()) {
-        std::fprintf(stderr, "sweep: interrupted; run the same command again to finish the missing points\n");
-        return kExitInterrupted;
-    }
-    if (options.progress) std::fprintf(stderr, "sweep: results in %s\n", (options.out / "sweep.csv").string().c_str());
-    return kExitOk;
+    return finish_sweep(def, options, outcomes);
 }
 
 void work(const SweepDef& def, const SweepOptions& options, const std::vector<PreparedPoint>& points) {

@@ -355,28 +355,23 @@ void write_sweep_outputs(const SweepDef& def, const SweepOptions& options, const
     }
 }
 
-int run_sweep(const SweepDef& def, const SweepOptions& options) {
-    if (started_by_mpirun()) return run_sweep_mpi(def, options);
-    ensure_directory(options.out);
-    const std::string base_text = read_text_file(def.base);
-    const std::vector<PreparedPoint> points = prepare_points(def, options);
-    std::vector<PointOutcome> outcomes(points.size());
+std::vector<const PreparedPoint*> points_to_run(const std::vector<PreparedPoint>& points, const std::string& base_text,
+                                                std::vector<PointOutcome>& outcomes, std::size_t& done_before) {
     std::vector<const PreparedPoint*> todo;
-    std::size_t skipped = 0;
+    done_before = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
         if (!points[k].invalid.empty()) {
             outcomes[k] = {"failed", points[k].invalid, nlohmann::json::object(), 0.0};
         } else if (point_is_done(points[k], base_text, outcomes[k])) {
-            ++skipped;
+            ++done_before;
         } else {
             todo.push_back(&points[k]);
         }
     }
-    if (options.progress)
-        std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run, %d at a time\n", points.size(), skipped,
-                     todo.size(), std::max(1, options.jobs));
-    make_specimens(todo, def, options);
-    run_points_locally(todo, def, options, outcomes);
+    return todo;
+}
+
+int finish_sweep(const SweepDef& def, const SweepOptions& options, const std::vector<PointOutcome>& outcomes) {
     write_sweep_outputs(def, options, outcomes);
     if (interrupt_requested()) {
         std::fprintf(stderr, "sweep: interrupted; run the same command again to finish the missing points\n");
@@ -384,6 +379,21 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
     }
     if (options.progress) std::fprintf(stderr, "sweep: results in %s\n", (options.out / "sweep.csv").string().c_str());
     return kExitOk;
+}
+
+int run_sweep(const SweepDef& def, const SweepOptions& options) {
+    if (started_by_mpirun()) return run_sweep_mpi(def, options);
+    ensure_directory(options.out);
+    const std::vector<PreparedPoint> points = prepare_points(def, options);
+    std::vector<PointOutcome> outcomes(points.size());
+    std::size_t done_before = 0;
+    const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before);
+    if (options.progress)
+        std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run, %d at a time\n", points.size(), done_before,
+                     todo.size(), std::max(1, options.jobs));
+    make_specimens(todo, def, options);
+    run_points_locally(todo, def, options, outcomes);
+    return finish_sweep(def, options, outcomes);
 }
 
 }  // namespace creepdem

@@ -46,6 +46,12 @@ struct PreparedPoint {
 std::vector<PreparedPoint> prepare_points(const SweepDef& def, const SweepOptions& options);
 /// A completed or failed run of these inputs in the point's folder (then it is not run again).
 bool point_is_done(const PreparedPoint& p, const std::string& base_text, PointOutcome& outcome);
+/// The points that still have to run; the others' outcomes (refused inputs, runs done before) are
+/// filled in. `done_before` counts the runs read back.
+std::vector<const PreparedPoint*> points_to_run(const std::vector<PreparedPoint>& points, const std::string& base_text,
+                                                std::vector<PointOutcome>& outcomes, std::size_t& done_before);
+/// The sweep's outputs and its exit code: 130 with a note when it was interrupted.
+int finish_sweep(const SweepDef& def, const SweepOptions& options, const std::vector<PointOutcome>& outcomes);
 /// Makes the specimens that the points to run need, once each, before any point runs.
 void make_specimens(const std::vector<const PreparedPoint*>& todo, const SweepDef& def, const SweepOptions& options);
 /// Runs one point to its end (a child process; resumed when its folder has a checkpoint).

@@ -152,7 +152,7 @@ TEST_F(AnalyticCli, ParseErrorsExitWith2AndAMessage) {
         {"analytic --model maxwell --E3 1e7 " + kBase + out, "maxwell"},                    // unknown model
         {"analytic --model bbm --E3 1e7 --E1 1e7 --E2 1e7 --eta1 6e4 --sigma0 6e6 --t-load 0.1 --t-end 0.2 "
          "--dt 0.001" + out, "--eta2"},                                                       // required flag missing
-        {"no-such-command", "subcommand"},
+        {"no-such-command", "unknown command 'no-such-command'; did you mean"},
     };
     for (const auto& [args, needle] : cases) {
         const CliResult r = run(args);

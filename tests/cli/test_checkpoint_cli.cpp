@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "creepdem_child.hpp"
+#include "protocols/rock_scenario.hpp"
 #include "scratch_dir.hpp"
 
 namespace {
@@ -49,34 +50,10 @@ effective_modulus = 1.45e9
 stiffness_ratio = 1.5
 [contacts]
 bond_gap_tolerance = 1e-6
-)" + extra + R"([contacts.ball_ball]
-model = "linear"
-effective_modulus = 1.45e9
-stiffness_ratio = 1.5
-friction = 0.5
-[contacts.ball_wall]
-model = "linear"
-effective_modulus = 1.45e9
-stiffness_ratio = 1.5
-friction = 0.0
-[contacts.bond]
-model = "parallel_bond"
-effective_modulus = 1.45e9
-stiffness_ratio = 1.5
-friction = 0.5
-bond_effective_modulus = 1.45e9
-bond_stiffness_ratio = 1.5
-tensile_strength = 30e6
-cohesion = 11e6
-friction_angle_deg = 30.0
-)";
+)" + extra + creepdem::test::table7_contact_tables(11e6);
 }
 
-std::string creep_table(double viscosity_divisor) {
-    return "[contacts.creep]\nmodel = \"burgers\"\nkelvin_modulus = 0.1e9\nkelvin_viscosity = " +
-           std::to_string(2.16e11 / viscosity_divisor) + "\nmaxwell_modulus = 0.1e9\nmaxwell_viscosity = " +
-           std::to_string(2.16e12 / viscosity_divisor) + "\nfriction = 0.5\n";
-}
+std::string creep_table(double viscosity_divisor) { return creepdem::test::table7_creep_table(viscosity_divisor); }
 
 std::string uniaxial() {
     return head("ucs_tiny", "") + "[protocol]\nkind = \"uniaxial\"\nstrain_rate = 2.0\nstop_fraction = 0.9\n"
@@ -119,12 +96,11 @@ void interrupt_and_resume(const std::string& scenario, const std::string& tag) {
     write(d / "scenario.toml", scenario);
     const Exit reference = creepdem({"run", "scenario.toml", "--out", "reference", "--quiet", "--no-pictures"}, d);
     ASSERT_EQ(reference.code, 0) << reference.err;
-    // The run's time without the specimen genesis (made by the reference run, then read from tiny.csv).
-    const Exit again = creepdem({"run", "scenario.toml", "--out", "again", "--quiet", "--no-pictures"}, d);
-    ASSERT_EQ(again.code, 0) << again.err;
-    const double t = again.seconds;
+    // The reference's time includes the specimen's genesis (~0.5 s), which the later runs read from
+    // tiny.csv instead: signals at up to 0.55 t land inside their runs.
+    const double t = reference.seconds;
 
-    const double at = random_fraction(0.15, 0.6) * t;
+    const double at = random_fraction(0.15, 0.5) * t;
     const Exit stopped = creepdem({"run", "scenario.toml", "--out", "stopped", "--quiet", "--no-pictures"}, d, SIGINT, at);
     ASSERT_EQ(stopped.code, 130) << tag << ": SIGINT after " << at << " s of a " << t << " s run: " << stopped.err;
     const auto summary = nlohmann::json::parse(slurp(d / "stopped" / "summary.json"));
@@ -139,7 +115,7 @@ void interrupt_and_resume(const std::string& scenario, const std::string& tag) {
         expect_same_results(d / "reference", d / "stopped");
     }
 
-    const double kill_at = random_fraction(0.3, 0.7) * t;
+    const double kill_at = random_fraction(0.3, 0.55) * t;
     const Exit killed = creepdem({"run", "scenario.toml", "--out", "killed", "--quiet", "--no-pictures",
                                   "--checkpoint-every", "0.02"}, d, SIGKILL, kill_at);
     ASSERT_EQ(killed.code, 128 + SIGKILL);

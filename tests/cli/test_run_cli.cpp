@@ -134,4 +134,13 @@ TEST(RunCli, UnitSlipIsWarnedAndMarkedSuspectAndStrictMakesItAnError) {
     fs::remove_all(d);
 }
 
+TEST(RunCli, UnknownCommandIsNamedWithTheNearestOne) {
+    const fs::path d = scratch_dir("unknown");
+    const auto r = run("rnu x.toml", d);
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("unknown command 'rnu'; did you mean 'run'?"), std::string::npos) << r.err;
+    EXPECT_NE(run("frobnicate", d).err.find("unknown command 'frobnicate'"), std::string::npos);
+    fs::remove_all(d);
+}
+
 }  // namespace

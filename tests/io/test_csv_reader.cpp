@@ -107,4 +107,25 @@ TEST(CsvReader, ReadsFromDiskAndNamesTheFileInErrors) {
 }
 
 }  // namespace
+TEST(CsvReader, EchoedInputIsBoundedAndEscaped) {
+    // A 1 MB field and binary bytes: the message stays short and printable.
+    const std::string huge(1'000'000, 'x');
+    try {
+        (void)parse_csv("a,b\n1," + huge + "\n", "big.csv");
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_LT(m.size(), 300u);
+        EXPECT_NE(m.find("(999920 more bytes)"), std::string::npos) << m;
+    }
+    try {
+        (void)parse_csv(std::string("a\n\x1b[31m\xff\n"), "binary.csv");
+        ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("\\x1b[31m\\xff"), std::string::npos) << m;
+        for (const char c : m) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "unprintable byte in: " << m;
+    }
+}
+
 }  // namespace creepdem

@@ -58,7 +58,7 @@ Failures run(const std::string& tolerances, const Specimen& sp, const std::strin
     const Scenario sc = parse_scenario(scenario(tolerances), tag + ".toml");
     const test::ScratchDir scratch("protocols");
     const auto dir = scratch / tag;
-    RecorderOptions o{dir, 10.0, false, false, false};
+    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
     EXPECT_EQ(run_creep(sc, sp, o), 0);
     const auto r = nlohmann::json::parse(read_text_file(dir / "summary.json"))["results"];
     EXPECT_FALSE(r["failed"].get<bool>());

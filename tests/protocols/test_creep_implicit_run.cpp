@@ -37,7 +37,7 @@ RunOutput run(const std::string& text, const Specimen& sp, const std::string& ta
     sc.world.threads = threads;
     const test::ScratchDir scratch("protocols");
     const auto dir = scratch / tag;
-    RecorderOptions o{dir, 10.0, false, false, false};
+    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
     EXPECT_EQ(run_creep(sc, sp, o), 0);
     return {nlohmann::json::parse(read_text_file(dir / "summary.json")), read_text_file(dir / "history.csv")};
 }
@@ -70,7 +70,7 @@ TEST(CreepImplicitRun, RefusesAProblemThatIsNotQuasiStaticAndATimeScale) {
     // Viscosities / 1e8: the Kelvin time falls to ~2e-5 s, a few wave transit times.
     const Scenario sc = parse_scenario(scenario(1e8), "fast.toml");
     const test::ScratchDir scratch("protocols");
-    RecorderOptions o{scratch / "fast", 10.0, false, false, false};
+    RecorderOptions o{scratch / "fast", 10.0, false, false, false, std::nullopt, nullptr};
     try {
         run_creep(sc, sp, o);
         ADD_FAILURE() << "no error";

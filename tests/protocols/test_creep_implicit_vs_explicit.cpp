@@ -61,7 +61,7 @@ StageCurve run(const std::string& text, const Specimen& sp, const std::string& t
     const Scenario sc = parse_scenario(text, tag + ".toml");
     const test::ScratchDir scratch("protocols");
     const auto dir = scratch / tag;
-    RecorderOptions o{dir, 10.0, false, false, false};
+    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
     EXPECT_EQ(run_creep(sc, sp, o), 0);
     StageCurve c;
     c.results = nlohmann::json::parse(read_text_file(dir / "summary.json"))["results"];

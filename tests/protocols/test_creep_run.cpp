@@ -32,7 +32,7 @@ nlohmann::json run(const std::string& text, const Specimen& sp, const std::strin
     const Scenario sc = parse_scenario(text, tag + ".toml");
     const test::ScratchDir scratch("protocols");
     const auto dir = scratch / tag;
-    RecorderOptions o{dir, 10.0, false, false, false};
+    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
     EXPECT_EQ(run_creep(sc, sp, o), 0);
     auto summary = nlohmann::json::parse(read_text_file(dir / "summary.json"));
     if (history) *history = read_csv(dir / "history.csv");

@@ -69,7 +69,7 @@ vtk = false
     const Scenario sc = parse_scenario(text, name + ".toml");
     const test::ScratchDir scratch("protocols");
     const auto dir = scratch / name;
-    RecorderOptions o{dir, 10.0, false, false, false};
+    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
     EXPECT_EQ(run_uniaxial(sc, sp, o), 0);
     const auto summary = nlohmann::json::parse(read_text_file(dir / "summary.json"));
     Result r;

@@ -35,7 +35,7 @@ const Specimen& specimen() {
     return sp;
 }
 
-RecorderOptions quiet(const std::filesystem::path& dir) { return {dir, 10.0, false, false, false}; }
+RecorderOptions quiet(const std::filesystem::path& dir) { return {dir, 10.0, false, false, false, std::nullopt, nullptr}; }
 
 TEST(LabStages, LoadUnloadCycleBelowCrackingIsElastic) {
     const Scenario sc = rock_scenario(false);

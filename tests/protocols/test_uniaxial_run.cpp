@@ -44,7 +44,7 @@ TEST(UniaxialRun, SmallSpecimenHasLinearStagePeakSofteningAndTensionDominantCrac
     const Scenario sc = parse_scenario(kScenario, "ucs_test.toml");
     const test::ScratchDir scratch("protocols");
     const auto dir = scratch / "out";
-    RecorderOptions o{dir, 10.0, false, false, false};
+    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
     ASSERT_EQ(run_uniaxial(sc, sp, o), 0);
 
     const auto summary = nlohmann::json::parse(read_text_file(dir / "summary.json"));

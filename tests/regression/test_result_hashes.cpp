@@ -51,7 +51,7 @@ std::string run_on_specimen(ProtocolRun protocol, const std::string& text, const
     sc.world.threads = threads;
     const test::ScratchDir scratch("regression");
     const auto dir = scratch / fmt::format("{}_t{}", tag, threads);
-    EXPECT_EQ(protocol(sc, tiny_specimen(), RecorderOptions{dir, 10.0, false, false, false}), 0);
+    EXPECT_EQ(protocol(sc, tiny_specimen(), RecorderOptions{dir, 10.0, false, false, false, std::nullopt, nullptr}), 0);
     return result_hash(dir);
 }
 

@@ -86,15 +86,15 @@ TEST(SpecimenFiles, PairOutOfStepIsDetectedAndRemadeWhenGenesisIsGiven) {
     g.radius_max = 0.5e-3;
     g.effective_modulus = 1.45e9;
     g.seed = 3;
-    const Specimen made = obtain_specimen({csv, g}, 1, false);
+    const Specimen made = obtain_specimen({csv, g, std::nullopt}, 1, false);
     // A kill between the two writes of another specimen: the new CSV beside the old JSON.
     const std::string json_before = read_text_file(fs::path(csv).replace_extension(".json"));
     save_specimen(three_grains(), csv);
     std::ofstream(fs::path(csv).replace_extension(".json"), std::ios::binary) << json_before;
     const std::string e = load_error(csv);
     EXPECT_NE(e.find("are out of step"), std::string::npos) << e;
-    EXPECT_THROW(obtain_specimen({csv, std::nullopt}, 1, false), SpecimenOutOfStep);  // nothing to remake it with
-    const Specimen again = obtain_specimen({csv, g}, 1, false);  // remade by genesis
+    EXPECT_THROW(obtain_specimen({csv, std::nullopt, std::nullopt}, 1, false), SpecimenOutOfStep);  // nothing to remake it with
+    const Specimen again = obtain_specimen({csv, g, std::nullopt}, 1, false);  // remade by genesis
     EXPECT_EQ(again.x, made.x);
     EXPECT_EQ(load_specimen(csv).size(), made.size());
 }

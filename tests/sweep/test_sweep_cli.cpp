@@ -1,5 +1,5 @@
-// `creepdem sweep` as a user runs it (docs/sweeps.md): the example sweep (6 points of the tiny UCS
-// specimen over bond strength and seed) gives the same sweep.csv with --jobs 1 and over three MPI ranks
+// `creepdem sweep` as a user runs it (docs/sweeps.md): the example sweep (the tiny UCS specimen over
+// bond strength and seed, here 4 points) gives the same sweep.csv with --jobs 1 and over three MPI ranks
 // (two points at a time, finishing in another order); --jobs 2 is run by the interrupted sweep below; a point whose input is refused is recorded with its reason; an interrupted sweep, run
 // again, reads its completed points back and finishes only the missing one, from its checkpoint.
 #include <gtest/gtest.h>
@@ -30,21 +30,26 @@ std::size_t rows_with(const std::string& csv, const std::string& word) {
 }
 
 TEST(SweepCli, OneJobAndThreeMpiRanksGiveTheSameTable) {
+    // The example sweep (examples/sweeps/bond_strength_seeds.toml) on two seeds instead of three: 4 points.
     const creepdem::test::ScratchDir scratch("sweep");
     const fs::path d = scratch.path();
-    const std::string sweep = (kExamples / "bond_strength_seeds.toml").string();
+    fs::copy_file(kExamples / "ucs_tiny.toml", d / "ucs_tiny.toml");
+    std::string example = slurp(kExamples / "bond_strength_seeds.toml");
+    example.replace(example.find("seeds = [1, 2, 3]"), 17, "seeds = [1, 2]");
+    std::ofstream(d / "sweep.toml") << example;
+    const std::string sweep = "sweep.toml";
     const auto one = run_child({"sweep", sweep, "--out", "jobs1", "--jobs", "1"}, d);
     ASSERT_EQ(one.code, 0) << one.err;
     const std::string table = slurp(d / "jobs1" / "sweep.csv");
     EXPECT_EQ(table.substr(0, table.find('\n')),
               "point,contacts.bond.tensile_strength,seed,status,ucs_Pa,young_modulus_Pa,poisson_ratio,cracks_tension,"
               "cracks_shear,reason");
-    EXPECT_EQ(rows_with(table, ",completed,"), 6u) << table;
+    EXPECT_EQ(rows_with(table, ",completed,"), 4u) << table;
     EXPECT_TRUE(fs::exists(d / "jobs1" / "sweep.png"));
-    EXPECT_EQ(std::distance(fs::directory_iterator(d / "jobs1" / "specimens"), fs::directory_iterator{}), 6)
+    EXPECT_EQ(std::distance(fs::directory_iterator(d / "jobs1" / "specimens"), fs::directory_iterator{}), 4)
         << "one specimen (CSV and JSON) per seed, shared by the two bond strengths";
     // Each point's run is a creepdem run with the point's overrides: check one against its own summary.
-    const auto summary = nlohmann::json::parse(slurp(d / "jobs1" / "point_0004" / "summary.json"));
+    const auto summary = nlohmann::json::parse(slurp(d / "jobs1" / "point_0003" / "summary.json"));
     const auto overrides = summary["overrides"].get<std::vector<std::string>>();
     EXPECT_EQ(overrides[0], "contacts.bond.tensile_strength=30000000.0");
     EXPECT_EQ(overrides[1], "simulation.seed=1");

@@ -56,6 +56,13 @@ struct PhysicalTimeHoldResult {
     double from_stress = 0.0, increment = 0.0;       ///< the load change [Pa]
 };
 
+/// Checkpoints (core/archive.hpp): the solver platen of a hold.
+template <class Archive>
+void serialize(Archive& a, FirePlaten& p) {
+    raw_all(a, p.wall, p.applied_force_y, p.axial_stiffness, p.base_wall, p.coarse_interval, p.coarse_gain, p.collapse_y);
+    raw_vector(a, p.side_walls);
+}
+
 template <class Archive>
 void serialize(Archive& a, PhysicalTimeHoldResult& r) {
     raw_all(a, r.stop, r.record);
