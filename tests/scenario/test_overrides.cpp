@@ -7,30 +7,13 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "loose_disks_scenario.hpp"
 #include "scenario/scenario.hpp"
 
 namespace creepdem {
 namespace {
 
-const std::string kOverridable = R"(name = "t"
-[simulation]
-timestep = "auto"
-[box]
-width = 0.02
-height = 0.04
-[particles]
-generator = "random"
-count = 100
-radius_min = 0.2e-3
-radius_max = 0.5e-3
-[contacts.ball_ball]
-model = "linear"
-effective_modulus = 1e8
-friction = 0.4
-[protocol]
-kind = "settle"
-max_steps = 100
-)";
+const std::string& kOverridable = test::kLooseDisks;
 
 Scenario overridden(const std::vector<std::string>& overrides) { return parse_scenario(kOverridable, "case.toml", overrides); }
 

@@ -8,30 +8,13 @@
 
 #include "core/error.hpp"
 #include "engine/world.hpp"
+#include "loose_disks_scenario.hpp"
 #include "scenario/scenario.hpp"
 
 namespace creepdem {
 namespace {
 
-const std::string kDisks = R"(name = "t"
-[simulation]
-timestep = "auto"
-[box]
-width = 0.01
-height = 0.015
-[particles]
-generator = "random"
-count = 100
-radius_min = 0.2e-3
-radius_max = 0.3e-3
-[contacts.ball_ball]
-model = "linear"
-effective_modulus = 1e8
-friction = 0.4
-[protocol]
-kind = "settle"
-max_steps = 100
-)";
+const std::string& kDisks = test::kLooseDisks;
 
 std::string refusal(const std::vector<std::string>& overrides) {
     try {
