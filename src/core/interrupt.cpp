@@ -28,8 +28,4 @@ void install_interrupt_handlers() {
 
 bool interrupt_requested() { return g_requests.load(std::memory_order_relaxed) > 0; }
 
-void request_interrupt() { g_requests.fetch_add(1); }
-
-void clear_interrupt() { g_requests.store(0); }
-
 }  // namespace creepdem

@@ -10,12 +10,8 @@ inline constexpr int kExitInterrupted = 130;
 
 /// Installs the handlers of SIGINT and SIGTERM (the command-line program does, once).
 void install_interrupt_handlers();
-/// Whether a stop was asked for (a signal, or request_interrupt).
+/// Whether a stop was asked for (by a signal).
 [[nodiscard]] bool interrupt_requested();
-/// Asks for a stop as a signal does (tests, the Python API).
-void request_interrupt();
-/// Forgets a request (a sweep runs its next point).
-void clear_interrupt();
 
 /// Thrown at the step boundary where a run stopped on request, after its checkpoint and outputs.
 struct Interrupted {

@@ -392,7 +392,7 @@ Scenario read_scenario(const std::filesystem::path& file, const std::vector<std:
 }
 
 void check_runnable(World& world, const Scenario& s) {
-    const double dt = world.timestep();  // the first contact search; a non-finite estimate throws there
+    world.timestep();  // the first contact search; a non-finite critical timestep throws there
     const double critical = world.critical_timestep();
     if (s.world.timestep > 0.0 && s.world.timestep > critical && !s.timestep_unchecked) {
         const auto w = s.where.find("simulation.timestep");
@@ -402,7 +402,6 @@ void check_runnable(World& world, const Scenario& s) {
             "or set timestep_unchecked = true if you know why it is safe",
             w == s.where.end() ? s.file : w->second, s.world.timestep, critical, critical));
     }
-    (void)dt;
 }
 
 std::uint64_t scenario_identity(const Scenario& s) {

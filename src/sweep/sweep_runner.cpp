@@ -125,7 +125,6 @@ pid_t spawn_point(const PreparedPoint& p, const SweepDef& def, const SweepOption
     } else {
         std::error_code ignored;
         fs::remove_all(p.dir, ignored);  // another run's leftovers (the sweep's inputs changed)
-        fs::create_directories(p.dir);
         args.insert(args.end(), {"run", def.base.string(), "--out", p.dir.string(), "--quiet", "--threads", threads});
         if (!def.pictures) args.emplace_back("--no-pictures");
         for (const auto& o : p.overrides) args.insert(args.end(), {"--set", o});
