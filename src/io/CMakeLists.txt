@@ -4,6 +4,7 @@ target_sources(creepdem_io PRIVATE
   base64.cpp
   table_reader.cpp
   csv_reader.cpp
+  duration_text.cpp
   fnv1a.cpp
   history_table.cpp
   json_summary.cpp

@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "core/excerpt.hpp"
+#include "io/duration_text.hpp"
 
 namespace creepdem {
 
@@ -174,6 +175,37 @@ std::vector<double> TableReader::numbers(std::string_view key, Range range) {
     if (!a || a->empty()) throw InputError(fmt::format("{}: {}: expected a non-empty array of numbers", where(n), key_name(key)));
     std::vector<double> out;
     for (const auto& e : *a) out.push_back(to_number(key, e, range));
+    return out;
+}
+
+double TableReader::to_duration(std::string_view key, const toml::node& node, Range range) const {
+    const auto* text = node.as_string();
+    if (!text) return to_number(key, node, range);
+    const std::optional<double> seconds = parse_duration(text->get());
+    if (!seconds) {
+        throw InputError(fmt::format("{}: {}: expected a duration: seconds, or a number and a unit ({}) such as \"30 d\", "
+                                     "got \"{}\"", where(&node), key_name(key), kDurationUnits, excerpt(text->get())));
+    }
+    if (!range.contains(*seconds)) {
+        throw InputError(fmt::format("{}: {}: expected a duration in seconds that is {}, got \"{}\" = {:g} s", where(&node), key_name(key),
+                                     range.describe(), excerpt(text->get()), *seconds));
+    }
+    return *seconds;
+}
+
+double TableReader::duration(std::string_view key, Range range) {
+    const toml::node* n = get(key);
+    if (!n) fail(key, fmt::format("missing required key (expected a duration: seconds that are {}, or a string such as \"30 d\")", range.describe()));
+    return to_duration(key, *n, range);
+}
+
+std::vector<double> TableReader::durations(std::string_view key, Range range) {
+    const toml::node* n = get(key);
+    if (!n) fail(key, "missing required key (expected an array of durations)");
+    const auto* a = n->as_array();
+    if (!a || a->empty()) throw InputError(fmt::format("{}: {}: expected a non-empty array of durations", where(n), key_name(key)));
+    std::vector<double> out;
+    for (const auto& e : *a) out.push_back(to_duration(key, e, range));
     return out;
 }
 

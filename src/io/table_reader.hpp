@@ -59,6 +59,11 @@ public:
     Vec2 vec2_or(std::string_view key, Vec2 fallback, Range range = {});
     /// A list of numbers (any length >= 1).
     std::vector<double> numbers(std::string_view key, Range range = {});
+    /// A physical duration in seconds: a number of seconds or a string with a unit ("30 d", "12 h";
+    /// io/duration_text.hpp). `range` applies to the seconds.
+    double duration(std::string_view key, Range range = {});
+    /// A list of durations, each as duration() reads it.
+    std::vector<double> durations(std::string_view key, Range range = {});
 
     /// Sub-table; required or optional.
     TableReader table(std::string_view key);
@@ -93,6 +98,7 @@ private:
     std::string where(const toml::node* node) const;
     std::string key_name(std::string_view key) const;
     double to_number(std::string_view key, const toml::node& node, Range range) const;
+    double to_duration(std::string_view key, const toml::node& node, Range range) const;
 
     const toml::table* table_;
     std::string file_, path_;

@@ -136,12 +136,12 @@ void read_creep(TableReader& t, Scenario& s) {
     const auto stresses = t.numbers("stresses", Range::positive());
     std::vector<double> durations;
     if (t.has("durations")) {
-        durations = t.numbers("durations", Range::positive());
+        durations = t.durations("durations", Range::positive());
         if (durations.size() != stresses.size()) {
             t.fail("durations", fmt::format("has {} entries but stresses has {}", durations.size(), stresses.size()));
         }
     } else {
-        durations.assign(stresses.size(), t.number("duration", Range::positive()));
+        durations.assign(stresses.size(), t.duration("duration", Range::positive()));
     }
     for (std::size_t k = 0; k < stresses.size(); ++k) p.stages.push_back({stresses[k], durations[k]});
     p.time_scale = t.number_or("time_scale", p.time_scale, Range::positive());

@@ -1,6 +1,7 @@
 creepdem_add_tests(creepdem_tests_io unit
   test_base64.cpp
   test_csv_reader.cpp
+  test_duration_text.cpp
   test_history_table.cpp
   test_json_summary.cpp
   test_periodic_flusher.cpp

@@ -136,3 +136,37 @@ TEST(Scenario, ShippedExamplesParse) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// A creep protocol on a specimen file (not read while parsing) with the given duration lines.
+std::string creep_with(const std::string& duration_lines) {
+    return "name = \"c\"\n[simulation]\ntimestep = \"auto\"\n[specimen]\nfile = \"s.csv\"\n[contacts.ball_ball]\nmodel = \"linear\"\neffective_modulus = 1e8\n"
+           "friction = 0.4\n[protocol]\nkind = \"creep\"\nstresses = [2e6, 4e6]\n" + duration_lines;
+}
+
+TEST(Scenario, CreepDurationsTakeUnits) {
+    const Scenario a = parse_scenario(creep_with("duration = \"30 d\"\n"), "case.toml");
+    const auto& p = std::get<CreepProtocolDef>(a.protocol);
+    ASSERT_EQ(p.stages.size(), 2u);
+    EXPECT_EQ(p.stages[0].duration, 30.0 * 86400.0);
+    EXPECT_EQ(p.stages[1].duration, 30.0 * 86400.0);
+    const Scenario b = parse_scenario(creep_with("durations = [3600.0, \"1 y\"]\n"), "case.toml");
+    const auto& q = std::get<CreepProtocolDef>(b.protocol);
+    EXPECT_EQ(q.stages[0].duration, 3600.0);
+    EXPECT_EQ(q.stages[1].duration, 365.25 * 86400.0);
+}
+
+TEST(Scenario, ADurationWithAnUnknownUnitIsLocated) {
+    const std::string e = error_of(creep_with("duration = \"30 days\"\n"));
+    EXPECT_NE(e.find("case.toml:"), std::string::npos) << e;
+    EXPECT_NE(e.find("[protocol] duration"), std::string::npos) << e;
+    EXPECT_NE(e.find("\"30 days\""), std::string::npos) << e;
+    EXPECT_NE(e.find("min, h, d"), std::string::npos) << e;
+    const std::string z = error_of(creep_with("duration = \"0 h\"\n"));
+    EXPECT_NE(z.find("expected a duration in seconds that is a number > 0"), std::string::npos) << z;
+}
+
+}  // namespace
+}  // namespace creepdem
