@@ -55,6 +55,10 @@ void check_scenario(const Scenario& base) {
     if (std::get<CreepProtocolDef>(base.protocol).stages.empty()) {
         throw InputError(fmt::format("{}: [protocol] has no creep stage", base.file));
     }
+    if (!std::get<CreepProtocolDef>(base.protocol).stress_ratios.empty()) {
+        throw InputError(fmt::format("{}: [protocol] stress_ratios: calibrate-creep fits a creep curve at a known stress; "
+                                     "give stresses [Pa]", base.file));
+    }
     if (!base.bonding || !std::holds_alternative<ParallelBondModel::Params>(base.bonding->bond)) {
         throw InputError(fmt::format("{}: creepdem calibrate-creep needs a [contacts.bond] parallel_bond", base.file));
     }

@@ -155,6 +155,12 @@ public:
     enum class WallContacts { all, loaded };
     /// Summed translational stiffness of a wall's contacts [N/m] (the servo gain k_c, engine/servo.hpp).
     double wall_stiffness(std::uint32_t wall, WallContacts which) const;
+    /// The assembly's P-wave modulus along y by the affine (Voigt) estimate [Pa]: every grain moves
+    /// with a uniform strain, so C_yyyy = (1/V) sum over the grain contacts carrying force or bonded of
+    /// l^2 (kn ny^4 + ks nx^2 ny^2), l the centre distance, n its direction (Cundall & Strack 1979;
+    /// docs/theory/physical-time-creep.md §6). An upper bound of the modulus: the wave speed from it is
+    /// an upper bound. `volume`: the specimen's (width x height x thickness) [m^3].
+    double affine_p_wave_modulus(double volume) const;
     int threads() const { return threads_; }
     /// Changes the number of OpenMP threads (0 = OpenMP default); results do not depend on it.
     void set_threads(int threads);

@@ -140,6 +140,26 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
 }
 
 template <class Models>
+double BasicWorld<Models>::affine_p_wave_modulus(double volume) const {
+    double sum = 0.0;  // sequential: a set-up query, the same bits at any thread count
+    for_each_table(ball_tables_, [&](auto, const auto& t) {
+        using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
+        for (std::size_t k = 0; k < t.size(); ++k) {
+            const auto& s = t.state[k];
+            if (s.fn == 0.0 && s.fs == 0.0 && !M::persists(s)) continue;
+            const auto [i, j] = t.pair[k];
+            const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
+            const double l2 = dx * dx + dy * dy;
+            if (l2 == 0.0) continue;
+            const double ny2 = dy * dy / l2, nx2 = dx * dx / l2;
+            const double kn = M::normal_stiffness(s), ks = M::translational_stiffness(s) - kn;
+            sum += l2 * (kn * ny2 * ny2 + ks * nx2 * ny2);
+        }
+    });
+    return sum / volume;
+}
+
+template <class Models>
 double BasicWorld<Models>::wall_stiffness(std::uint32_t wall, WallContacts which) const {
     double k = 0.0;
     for_each_table(wall_tables_, [&](auto, const auto& t) {

@@ -105,7 +105,8 @@ private:
             results["confining_stress_Pa"] = p_.confining_stress;
             results["consolidation_steps"] = consolidation_steps_;
         }
-        add_creep_outcome(results, outcome_);
+        add_creep_outcome(results, outcome_, stages_);
+        add_measured_strength(results, p_);
         // Clusters, orientations, wing cracks (docs/crack-pattern.md); no uniaxial stages in a creep test.
         results["crack_pattern"] =
             analysis::analyse_run_cracks(world_, sc_.flaws, h, 0, false, options_.dir, sc_.name + ": crack orientations");

@@ -134,7 +134,8 @@ private:
             results["confining_stress_Pa"] = p_.confining_stress;
             results["consolidation_steps"] = consolidation_steps_;
         }
-        add_creep_outcome(results, outcome_);
+        add_creep_outcome(results, outcome_, records);
+        add_measured_strength(results, p_);
         test_.recorder().finish(world_, "completed", results);
         write_creep_plot(hist, records, fmt::format("{}: multi-stage creep in physical time (implicit)", sc_.name), options_.dir);
 

@@ -44,7 +44,15 @@ nlohmann::json creep_stage_json(const HistoryTable& history, const CreepStageRec
             {"phases", an.phases.describe()}};
 }
 
-void add_creep_outcome(nlohmann::json& results, const CreepOutcome& outcome) {
+void add_measured_strength(nlohmann::json& results, const CreepProtocolDef& p) {
+    if (!(p.measured_strength > 0.0)) return;
+    if (p.given_strength > 0.0) results["strength"] = {{"ucs_Pa", p.measured_strength}, {"given", true}};
+    else results["strength"] = {{"ucs_Pa", p.measured_strength}, {"strain_rate_per_s", p.strength_strain_rate}, {"dir", "strength"}};
+    auto& stages = results["stages"];
+    for (std::size_t k = 0; k < stages.size() && k < p.stress_ratios.size(); ++k) stages[k]["stress_ratio"] = p.stress_ratios[k];
+}
+
+void add_creep_outcome(nlohmann::json& results, const CreepOutcome& outcome, const std::vector<CreepStageRecord>& stages) {
     const bool failed = outcome.stop == CreepStop::Failure;
     results["failed"] = failed;
     results["stop_reason"] = stop_reason_text(outcome.stop);
@@ -52,6 +60,8 @@ void add_creep_outcome(nlohmann::json& results, const CreepOutcome& outcome) {
         const CreepFailure& f = *outcome.failure;
         results["failure"] = {{"reason", f.reason}, {"stage", f.stage}, {"physical_time_s", f.time},
                               {"physical_time_h", f.time / 3600.0}};
+        for (const CreepStageRecord& st : stages)
+            if (static_cast<int>(st.index) == f.stage) results["failure"]["time_in_stage_s"] = f.time - st.start_time;
     }
 }
 

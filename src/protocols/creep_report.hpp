@@ -96,8 +96,13 @@ StageAnalysis analyse_creep_stage(const HistoryTable& history, const CreepStageR
 /// The summary.json entry both solvers write for a stage; each adds its own fields.
 nlohmann::json creep_stage_json(const HistoryTable& history, const CreepStageRecord& st, const StageAnalysis& an);
 
-/// "stop_reason", "failed" and, after a failure, "failure" {reason, stage, physical time}.
-void add_creep_outcome(nlohmann::json& results, const CreepOutcome& outcome);
+/// A test at fractions of the measured strength ([protocol] stress_ratios): results "strength"
+/// {ucs_Pa, strain_rate_per_s, dir} and each stage's "stress_ratio". Nothing otherwise.
+void add_measured_strength(nlohmann::json& results, const CreepProtocolDef& protocol);
+
+/// "stop_reason", "failed" and, after a failure, "failure" {reason, stage, physical time, and the time
+/// since the failing stage's start (its creep life: time_in_stage_s, from `stages`)}.
+void add_creep_outcome(nlohmann::json& results, const CreepOutcome& outcome, const std::vector<CreepStageRecord>& stages);
 
 /// The specimen pictures at the end of a stage, or at the failure when the test failed in it.
 void write_stage_pictures(World& world, const RecorderOptions& options, const std::string& name,

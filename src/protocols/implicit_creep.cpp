@@ -89,6 +89,15 @@ double shortest_viscous_time(World& world) {
     return tau;
 }
 
+double wave_transit_time(const World& world, double height, double volume) {
+    double mass = 0.0;
+    for (double inv_mass : world.particles().inv_mass)
+        if (inv_mass > 0.0) mass += 1.0 / inv_mass;
+    const double modulus = world.affine_p_wave_modulus(volume);
+    if (!(modulus > 0.0) || !(mass > 0.0)) return std::numeric_limits<double>::infinity();  // no wave crosses
+    return height / std::sqrt(modulus / (mass / volume));  // t = H / c_p, c_p = sqrt(M / rho)
+}
+
 std::vector<ViscousSample> viscous_displacements(World& world) {
     std::vector<ViscousSample> out;
     for_each_creep_table(world, [&](auto& t, bool wall) {
@@ -100,10 +109,10 @@ std::vector<ViscousSample> viscous_displacements(World& world) {
 }
 
 double viscous_rate_indicator(const std::vector<ViscousSample>& a, const std::vector<ViscousSample>& b,
-                              const std::vector<ViscousSample>& c, double h_previous, double h) {
+                              const std::vector<ViscousSample>& c, double h_previous, double h, double floor) {
     // The lists are sorted by (table, pair): walk them together and use the contacts found in all three.
     auto key = [](const ViscousSample& s) { return std::tuple(s.with_wall, s.i, s.j); };
-    double max_diff = 0.0, max_rate = 0.0;
+    double max_diff = 0.0, max_rate = 0.0, max_displacement = 0.0;
     std::size_t ia = 0, ib = 0;
     for (const ViscousSample& sc : c) {
         while (ib < b.size() && key(b[ib]) < key(sc)) ++ib;
@@ -111,11 +120,13 @@ double viscous_rate_indicator(const std::vector<ViscousSample>& a, const std::ve
         if (ib == b.size() || key(b[ib]) != key(sc)) continue;
         const double r_new = (sc.viscous - b[ib].viscous) / h;
         max_rate = std::max(max_rate, std::abs(r_new));
+        max_displacement = std::max(max_displacement, std::abs(sc.viscous));
         if (ia == a.size() || key(a[ia]) != key(sc)) continue;
         const double r_old = (b[ib].viscous - a[ia].viscous) / h_previous;
         max_diff = std::max(max_diff, std::abs(r_new - r_old));
     }
-    return max_rate > 0.0 ? max_diff / max_rate : 0.0;
+    const double scale = std::max(max_rate, floor * max_displacement / h);
+    return scale > 0.0 ? max_diff / scale : 0.0;
 }
 
 std::vector<BondRatio> bond_ratios(World& world) {

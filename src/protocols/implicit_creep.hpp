@@ -42,6 +42,13 @@ std::optional<FireStart> predicted_move(const AssemblyPositions& from, const Ass
 /// e.g. for Burgers 1/|fastest eigenvalue| of its network over both directions [s]; +inf without any.
 double shortest_viscous_time(World& world);
 
+/// The elastic wave transit time of a specimen of height `height` and volume `volume`: height over the
+/// P-wave speed sqrt(M/rho), M the affine P-wave modulus of its grain contacts along the height
+/// (World::affine_p_wave_modulus, instantaneous stiffnesses: Burgers Km), rho its bulk density (the
+/// grains' mass over the volume) [s]. The separation criterion of docs/theory/physical-time-creep.md §6.
+/// The affine M bounds the modulus from above, so the time is a lower estimate of the first arrival.
+double wave_transit_time(const World& world, double height, double volume);
+
 /// Viscous displacement (Burgers: Kelvin + Maxwell dashpot of the normal network) of every creeping
 /// contact, per model its ball table then its wall table, keyed by the pair, for the viscous-rate
 /// indicator [m].
@@ -52,10 +59,14 @@ struct ViscousSample {
 };
 std::vector<ViscousSample> viscous_displacements(World& world);
 
-/// rho = max |r_new - r_old| / max |r_new| over the contacts present in both lists (r = rate of the
-/// viscous displacement over a step: (after - before)/h for two consecutive steps); 0 when nothing flows.
+/// rho = max |r_new - r_old| / max(max |r_new|, floor x max |u| / h) over the contacts present in both
+/// lists (r = rate of the viscous displacement over a step: (after - before)/h for two consecutive
+/// steps; u the viscous displacement after it); 0 when nothing flows. The floor is the mixed error norm
+/// of ODE step control (Hairer, Norsett & Wanner, Solving ODEs I, §II.4: atol + rtol |y|): once the
+/// flow has stopped (every creep contact relaxed to no force), the rates are the equilibrium solver's
+/// noise and a purely relative rho of noise stays O(1), pinning h at h_min for the rest of the stage.
 double viscous_rate_indicator(const std::vector<ViscousSample>& before_previous, const std::vector<ViscousSample>& before,
-                              const std::vector<ViscousSample>& after, double h_previous, double h);
+                              const std::vector<ViscousSample>& after, double h_previous, double h, double floor);
 
 /// The failure ratio (bond_failure.hpp) of every intact ball-ball bond of every model whose failures
 /// the solver locates (LocatesBondFailure: parallel bonds, bonded smooth joints), keyed by the model and

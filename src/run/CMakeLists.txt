@@ -3,4 +3,5 @@ target_sources(creepdem_run PRIVATE
   run_scenario.cpp
   resume.cpp
   branch.cpp
+  strength_first.cpp
 )

@@ -15,6 +15,7 @@
 #include "run/branch.hpp"
 #include "run/resume.hpp"
 #include "run/run_header.hpp"
+#include "run/strength_first.hpp"
 #include "specimen/random_placement.hpp"
 #include "specimen/specimen_cache.hpp"
 
@@ -32,7 +33,12 @@ World build_world(const Scenario& s) {
 namespace {
 
 int run_test(const Scenario& scenario, const Specimen& specimen, const RecorderOptions& options) {
-    if (std::holds_alternative<CreepProtocolDef>(scenario.protocol)) return run_creep(scenario, specimen, options);
+    if (const auto* creep = std::get_if<CreepProtocolDef>(&scenario.protocol)) {
+        if (creep->stress_ratios.empty()) return run_creep(scenario, specimen, options);
+        const StrengthFirst first = with_measured_strength(scenario, specimen, options);
+        if (first.interrupted_code != 0) return first.interrupted_code;
+        return run_creep(first.scenario, specimen, options);
+    }
     if (std::holds_alternative<BrazilianProtocolDef>(scenario.protocol)) return run_brazilian(scenario, specimen, options);
     return run_uniaxial(scenario, specimen, options);
 }

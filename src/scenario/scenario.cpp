@@ -133,17 +133,30 @@ void read_uniaxial(TableReader& t, Scenario& s) {
 
 void read_creep(TableReader& t, Scenario& s) {
     CreepProtocolDef p;
-    const auto stresses = t.numbers("stresses", Range::positive());
+    const bool by_ratio = t.has("stress_ratios");
+    if (by_ratio && t.has("stresses"))
+        t.fail("stress_ratios", "give either stresses [Pa] or stress_ratios (fractions of the specimen's strength), not both");
+    // A fraction of the strength above 1 fails on loading; up to 1.5 is allowed to show it.
+    const auto stresses = by_ratio ? t.numbers("stress_ratios", {0.0, 1.5, true, false}) : t.numbers("stresses", Range::positive());
+    if (by_ratio) {
+        p.stress_ratios = stresses;
+        p.strength_strain_rate = t.number_or("strength_strain_rate", p.strength_strain_rate, Range::positive());
+        p.given_strength = t.number_or("strength", 0.0, Range::positive());
+    } else {
+        for (const char* key : {"strength", "strength_strain_rate"})
+            if (t.has(key)) t.fail(key, "applies to stress_ratios only (the stages' stresses are given in stresses)");
+    }
     std::vector<double> durations;
     if (t.has("durations")) {
         durations = t.durations("durations", Range::positive());
         if (durations.size() != stresses.size()) {
-            t.fail("durations", fmt::format("has {} entries but stresses has {}", durations.size(), stresses.size()));
+            t.fail("durations", fmt::format("has {} entries but {} has {}", durations.size(),
+                                            by_ratio ? "stress_ratios" : "stresses", stresses.size()));
         }
     } else {
         durations.assign(stresses.size(), t.duration("duration", Range::positive()));
     }
-    for (std::size_t k = 0; k < stresses.size(); ++k) p.stages.push_back({stresses[k], durations[k]});
+    for (std::size_t k = 0; k < stresses.size(); ++k) p.stages.push_back({by_ratio ? 0.0 : stresses[k], durations[k]});
     p.time_scale = t.number_or("time_scale", p.time_scale, Range::positive());
     p.servo_relaxation = t.number_or("servo_relaxation", p.servo_relaxation, {0.0, 1.0, true, true});
     p.servo_max_velocity = t.number_or("servo_max_velocity", p.servo_max_velocity, Range::positive());

@@ -64,6 +64,15 @@ struct CreepStageDef {
 /// "creep": multi-stage creep under a servo-controlled platen (Xia et al. 2021, Sect. 3, Fig. 7).
 struct CreepProtocolDef {
     std::vector<CreepStageDef> stages;
+    /// When not empty, the stages' stresses are these fractions of the specimen's strength, measured
+    /// first by a uniaxial (or, when confined, triaxial) test of the same specimen at
+    /// strength_strain_rate (run/strength_first.hpp); the stages' `stress` is set from them then.
+    std::vector<double> stress_ratios;
+    double strength_strain_rate = 0.5;   ///< [1/s] the strength test's axial strain rate
+    /// [Pa] the strength the ratios are of, when known (a strength test of the same specimen run
+    /// before: its ucs_Pa); 0 = measure it first. A study of many ratios measures it once.
+    double given_strength = 0.0;
+    double measured_strength = 0.0;      ///< [Pa] set by the strength test (0: stresses were given)
     /// Time scale k: physical seconds per simulated second. Every viscosity is divided by k, so a stage
     /// of physical duration T runs T/k of simulated time (docs/theory/time-scale.md; docs/creep.md).
     double time_scale = 1.0;

@@ -249,3 +249,41 @@ TEST(Checkpoints, BranchStartsFromTheStateAFinishedTestLeft) {
 }
 
 }  // namespace
+
+namespace {
+
+// [protocol] stress_ratios: the strength test runs first on the same specimen (into DIR/strength), and
+// every stage holds its ratio times the peak stress it measured; with [protocol] strength given, no
+// strength test runs and the ratios are of that value.
+TEST(StrengthFirst, CreepStagesHoldTheirRatiosOfTheMeasuredStrength) {
+    const creepdem::test::ScratchDir scratch("strength_first");
+    const fs::path d = scratch.path();
+    const std::string text = head("creep_ratio_tiny", "creep_group_radius = 0.48e-3\n") + creep_table(1.0) +
+                             "[protocol]\nkind = \"creep\"\nstress_ratios = [0.5, 0.625]\nduration = \"1 h\"\n"
+                             "strength_strain_rate = 2.0\nsolver = \"implicit\"\nequilibrium_tolerance = 1e-4\n"
+                             "rate_tolerance = 0.4\n[output]\nvtk = false\n";
+    write(d / "ratio.toml", text);
+    const Exit measured = creepdem({"run", "ratio.toml", "--out", "measured", "--quiet", "--no-pictures"}, d);
+    ASSERT_EQ(measured.code, 0) << measured.err;
+    const auto strength = nlohmann::json::parse(slurp(d / "measured" / "strength" / "summary.json"));
+    ASSERT_EQ(strength["status"], "completed");
+    const double ucs = strength["results"]["ucs_Pa"].get<double>();
+    ASSERT_GT(ucs, 1e6);
+    const auto creep = nlohmann::json::parse(slurp(d / "measured" / "summary.json"))["results"];
+    EXPECT_EQ(creep["strength"]["ucs_Pa"].get<double>(), ucs);
+    ASSERT_EQ(creep["stages"].size(), 2u);
+    // 0.5 and 0.625 are exact in binary: the products are exact too.
+    EXPECT_EQ(creep["stages"][0]["stress_Pa"].get<double>(), 0.5 * ucs);
+    EXPECT_EQ(creep["stages"][1]["stress_Pa"].get<double>(), 0.625 * ucs);
+    EXPECT_EQ(creep["stages"][1]["stress_ratio"].get<double>(), 0.625);
+
+    const Exit given = creepdem({"run", "ratio.toml", "--out", "given", "--quiet", "--no-pictures", "--set",
+                                 "protocol.strength=8e6"}, d);
+    ASSERT_EQ(given.code, 0) << given.err;
+    EXPECT_FALSE(fs::exists(d / "given" / "strength"));
+    const auto g = nlohmann::json::parse(slurp(d / "given" / "summary.json"))["results"];
+    EXPECT_EQ(g["stages"][0]["stress_Pa"].get<double>(), 4e6);
+    EXPECT_TRUE(g["strength"]["given"].get<bool>());
+}
+
+}  // namespace

@@ -16,6 +16,7 @@ struct IncompleteModel {
     static State create(const Params&, const creepdem::ContactGeometry&) { return {}; }
     static creepdem::ContactForce update(State&, const creepdem::ContactKinematics&, double) { return {}; }
     static double translational_stiffness(const State&) { return 0.0; }
+    static double normal_stiffness(const State&) { return 0.0; }
     static double rotational_stiffness(const State&) { return 0.0; }
     static double strain_energy(const State&, double) { return 0.0; }
     static double dissipated_energy(const State&) { return 0.0; }

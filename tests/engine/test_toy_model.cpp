@@ -34,6 +34,7 @@ struct ToySpringModel {
     }
     static bool persists(const State&) { return false; }
     static double translational_stiffness(const State& s) { return s.kn; }
+    static double normal_stiffness(const State& s) { return s.kn; }
     static double rotational_stiffness(const State&) { return 0.0; }
     static double strain_energy(const State& s, double) { return s.kn > 0.0 ? 0.5 * s.fn * s.fn / s.kn : 0.0; }
     static double dissipated_energy(const State&) { return 0.0; }

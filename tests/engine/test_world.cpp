@@ -52,3 +52,40 @@ TEST(World, RemoveParticlesKeepsOrderAndContacts) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// The affine P-wave modulus against its closed form for two disks in contact along a direction at 60
+// degrees from x: C_yyyy = l^2 (kn ny^4 + ks nx^2 ny^2) / V, and a contact that carries no force
+// does not count.
+TEST(World, AffinePWaveModulusOfOneContactIsItsClosedForm) {
+    WorldSettings ws;
+    ws.timestep = 1e-7;
+    World world(ws);
+    LinearModel::Params lp;
+    lp.normal_stiffness = 3e6;
+    lp.shear_stiffness = 1e6;
+    world.set_default_models(lp, lp);
+    const double l = 1.999e-3, angle = M_PI / 3.0;  // overlap 1 um
+    world.add_particle(0.0, 0.0, 1e-3, 2600.0);
+    world.add_particle(l * std::cos(angle), l * std::sin(angle), 1e-3, 2600.0);
+    world.add_particle(10e-3, 0.0, 1e-3, 2600.0);  // far away: never in contact
+    world.step();
+    ASSERT_NE(world.ball_table<LinearModel>().state[0].fn, 0.0);
+    const double volume = 2.5e-6;
+    const double nx = std::cos(angle), ny = std::sin(angle);
+    // The grains moved by one step; the closed form uses the geometry the query sees.
+    const auto& p = world.particles();
+    const double l_now = std::hypot(p.x[1] - p.x[0], p.y[1] - p.y[0]);
+    const double expected = l_now * l_now * (3e6 * std::pow(ny, 4) + 1e6 * nx * nx * ny * ny) / volume;
+    EXPECT_NEAR(world.affine_p_wave_modulus(volume), expected, 1e-9 * expected);
+    // Pulled apart: no force, no stiffness.
+    world.particles().x[1] += 1e-4;
+    world.particles().vx[1] = world.particles().vy[1] = world.particles().vx[0] = world.particles().vy[0] = 0.0;
+    world.step();
+    EXPECT_EQ(world.affine_p_wave_modulus(volume), 0.0);
+}
+
+}  // namespace
+}  // namespace creepdem

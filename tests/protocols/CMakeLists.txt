@@ -15,6 +15,7 @@ creepdem_add_tests(creepdem_tests_creep_physics physics
 )
 creepdem_add_tests(creepdem_tests_implicit_creep physics
   test_implicit_creep.cpp
+  test_wave_transit.cpp
 )
 creepdem_add_tests(creepdem_tests_creep_implicit_physics physics
   test_creep_implicit_run.cpp

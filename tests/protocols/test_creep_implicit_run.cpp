@@ -87,3 +87,34 @@ TEST(CreepImplicitRun, RefusesAProblemThatIsNotQuasiStaticAndATimeScale) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// A 30-day stage (the paper's stages are 24 h) at default tolerances: after the Maxwell dashpots have
+// shed the creep contacts' load to the bonds the flow stops, and the step must grow to its cap
+// instead of staying at h_min on the equilibrium solver's noise (which took > 14 million cycles for
+// half of such a stage before the rate indicator had its floor; implicit_creep.hpp).
+TEST(CreepImplicitRun, ThirtyDayStageTakesABoundedNumberOfCycles) {
+    const Specimen sp = test::tiny_rock_specimen();
+    std::string s = test::rock_scenario_head("creep_30d", 11e6, "creep_group_radius = 0.48e-3\n") + test::table7_creep_table();
+    s += "[protocol]\nkind = \"creep\"\nstresses = [7.5e6]\nduration = \"30 d\"\nsolver = \"implicit\"\n[output]\nvtk = false\n";
+    const RunOutput out = run(s, sp, "creep_30d", 1);
+    const auto& r = out.summary["results"];
+    ASSERT_EQ(r["stages"].size(), 1u);
+    const auto& st = r["stages"][0];
+    std::printf("30 d: %d steps (%d rejected), %.0f cycles, creep strain %.4g, failed %d\n", st["creep_steps"].get<int>(),
+                st["rejected_steps"].get<int>(), r["total_cycles"].get<double>(), st["creep_strain"].get<double>(),
+                r["failed"].get<bool>());
+    EXPECT_FALSE(r["failed"].get<bool>());
+    EXPECT_EQ(st["duration_s"].get<double>(), 30.0 * 86400.0);
+    // The cost model of docs/theory/physical-time-creep.md §9: ~25 doublings from h_min to the cap,
+    // a few hundred rate-controlled steps over the transients, each a few transits of ~100 cycles:
+    // 1e6 cycles is 7x the measured 1.5e5, and 15x below what the pinned step had spent at half-time.
+    EXPECT_LT(r["total_cycles"].get<double>(), 1e6);
+    EXPECT_LT(st["creep_steps"].get<int>(), 2000);
+    EXPECT_GT(st["creep_strain"].get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace creepdem

@@ -137,7 +137,7 @@ TEST(ResultHash, CreepExplicit) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 8e6]\nduration = 21600.0\n"
                              "time_scale = 1e7\n[output]\nhistory_every = 500\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_explicit", 1), run_on_specimen(run_creep, text, "creep_explicit", 2),
-                    "7e705943262f1df9");
+                    "5fc9a4579fba77c0");
 }
 
 TEST(ResultHash, CreepInPhysicalTime) {
@@ -146,7 +146,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "c66430a47df9457a");
+                    "056b4354d9208080");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -174,7 +174,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "b56a733b77757baf");
+                    "3b15c8827e74c397");
 }
 
 }  // namespace

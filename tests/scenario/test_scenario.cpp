@@ -170,3 +170,24 @@ TEST(Scenario, ADurationWithAnUnknownUnitIsLocated) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+TEST(Scenario, CreepAtFractionsOfTheStrength) {
+    std::string text = creep_with("duration = 3600.0\nstrength = 1e7\n");
+    text.replace(text.find("stresses = [2e6, 4e6]"), 21, "stress_ratios = [0.8, 0.9]");
+    const Scenario a = parse_scenario(text, "case.toml");
+    const auto& p = std::get<CreepProtocolDef>(a.protocol);
+    EXPECT_EQ(p.stress_ratios, (std::vector<double>{0.8, 0.9}));
+    EXPECT_EQ(p.given_strength, 1e7);
+    EXPECT_EQ(p.strength_strain_rate, 0.5);
+    ASSERT_EQ(p.stages.size(), 2u);
+    const std::string both = error_of(creep_with("stress_ratios = [0.8, 0.9]\nduration = 3600.0\n"));
+    EXPECT_NE(both.find("give either stresses"), std::string::npos) << both;
+    const std::string stray = error_of(creep_with("duration = 3600.0\nstrength = 1e7\n"));
+    EXPECT_NE(stray.find("[protocol] strength: applies to stress_ratios only"), std::string::npos) << stray;
+}
+
+}  // namespace
+}  // namespace creepdem

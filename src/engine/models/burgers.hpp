@@ -233,6 +233,7 @@ struct BurgersModel {
     static double translational_stiffness(const State& s) {
         return s.normal_constants.maxwell_stiffness + s.shear_constants.maxwell_stiffness;
     }
+    static double normal_stiffness(const State& s) { return s.normal_constants.maxwell_stiffness; }
     static double rotational_stiffness(const State&) { return 0.0; }
     /// f^2/(2 Km) + Kk u_k^2/2, normal and shear [J].
     static double strain_energy(const State& s, double overlap);

@@ -31,6 +31,7 @@ concept ContactModel = requires(TableReader& table, const typename M::Params& p,
     { M::update(s, k, x) } -> std::same_as<ContactForce>;            // the kernel (pure, own State only)
     { M::persists(cs) } -> std::same_as<bool>;                       // kept beyond the search skin?
     { M::translational_stiffness(cs) } -> std::convertible_to<double>;  // timestep estimate, servo gain
+    { M::normal_stiffness(cs) } -> std::convertible_to<double>;      // its normal part (the wave speed)
     { M::rotational_stiffness(cs) } -> std::convertible_to<double>;
     { M::strain_energy(cs, x) } -> std::convertible_to<double>;      // energy balance [J]
     { M::dissipated_energy(cs) } -> std::convertible_to<double>;

@@ -65,6 +65,7 @@ struct LinearModel {
 
     static bool persists(const State&) { return false; }  ///< never kept beyond the search range
     static double translational_stiffness(const State& s) { return s.kn + s.ks; }
+    static double normal_stiffness(const State& s) { return s.kn; }
     static double rotational_stiffness(const State&) { return 0.0; }
     /// Elastic energy stored in the springs [J]: Fn^2/(2 kn) + Fs^2/(2 ks).
     static double strain_energy(const State& s, double overlap);

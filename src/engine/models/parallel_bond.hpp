@@ -124,6 +124,9 @@ struct ParallelBondModel {
     static double translational_stiffness(const State& s) {
         return LinearModel::translational_stiffness(s.linear) + (s.bonded ? s.kn_area + s.ks_area : 0.0);
     }
+    static double normal_stiffness(const State& s) {
+        return LinearModel::normal_stiffness(s.linear) + (s.bonded ? s.kn_area : 0.0);
+    }
     static double rotational_stiffness(const State& s) { return s.bonded ? s.kn_inertia : 0.0; }
     /// Linear part + bond: F_bar_n^2/(2 kn_bar A) + F_bar_s^2/(2 ks_bar A) + M_bar^2/(2 kn_bar I) [J].
     static double strain_energy(const State& s, double overlap);

@@ -116,6 +116,7 @@ struct SmoothJointModel {
 
     static bool persists(const State& s) { return s.bonded || (s.overlap > 0.0 && s.centre_gap < s.radius); }
     static double translational_stiffness(const State& s) { return s.kn_area + s.ks_area; }
+    static double normal_stiffness(const State& s) { return s.kn_area; }
     static double rotational_stiffness(const State&) { return 0.0; }
     /// F_n^2/(2 kn_bar A) + F_s^2/(2 ks_bar A) [J].
     static double strain_energy(const State& s, double overlap);

@@ -21,13 +21,12 @@ PhysicalTimeCreep::PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& 
     : test_(test), world_(test.world()), s_(settings), t_(test.physical_time()) {
     test_.hold_clock(t_);
     // Quasi-static check (docs/theory/physical-time-creep.md §6): the fastest viscous time must be
-    // >> the elastic wave transit time, estimated as (grain diameters across the height) x the
-    // critical timestep.
+    // >= 100 x the elastic wave transit time, the height over the P-wave speed of the specimen.
     tau_min_ = creepdem::shortest_viscous_time(world_);
     double r_mean = 0.0;
     for (double r : world_.particles().radius) r_mean += r / static_cast<double>(world_.particles().size());
     dt_explicit_ = world_.timestep();
-    t_wave_ = rock().h0 / (2.0 * r_mean) * world_.critical_timestep();
+    t_wave_ = creepdem::wave_transit_time(world_, rock().h0, rock().area * rock().h0);
     if (!(tau_min_ >= 100.0 * t_wave_)) {
         throw InputError(fmt::format(
             "scenario '{}': solver = \"implicit\" needs a quasi-static problem: the shortest viscous time of the [contacts.creep] "
@@ -35,15 +34,23 @@ PhysicalTimeCreep::PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& 
             "physical viscosities or solver = \"explicit\"",
             test_.name(), tau_min_, t_wave_, tau_min_ / t_wave_));
     }
-    // The coarse axial correction of the solves (fire.hpp): every two elastic transit times, with
-    // the secant axial stiffness measured by the last load (none before the first).
-    coarse_interval_ = std::max<std::uint64_t>(10, static_cast<std::uint64_t>(2.0 * t_wave_ / dt_explicit_));
+    // The coarse axial correction of the solves (fire.hpp), with the secant axial stiffness measured
+    // by the last load (none before the first): every 2 H/d cycles, H/d the grain diameters across the
+    // height (a solver setting, measured; a FIRE cycle is not a time step of the real masses, and a
+    // wave crosses H/d grains in about H/d critical steps of the scaled ones).
+    const double grains_across = rock().h0 / (2.0 * r_mean);
+    coarse_interval_ = std::max<std::uint64_t>(
+        10, static_cast<std::uint64_t>(2.0 * grains_across * world_.critical_timestep() / dt_explicit_));
     fs_.tolerance = s_.equilibrium_tolerance;  // cascades: real masses (the path of a cascade decides which bonds break)
     fs_.max_cycles = s_.max_relaxation_cycles;
     fs_creep_ = fs_;  // creep steps and load changes: fictitious masses (measured: a load solve took 30k
                       // cycles with real masses, 3.9k with scaled ones)
     fs_creep_.density_scaling = true;
     h_min_ = s_.min_step_factor * tau_min_;
+    // The rate indicator's floor (implicit_creep.hpp): its noise, about 2 x the equilibrium tolerance
+    // relative to the viscous displacement, must stay a tenth of the rate tolerance; and never
+    // coarser than 1e-3 (a step's viscous increment below 1e-3 of the displacement is not controlled).
+    rate_floor_ = std::min(1e-3, std::max(1e-6, 20.0 * s_.equilibrium_tolerance / std::max(s_.rate_tolerance, 1e-12)));
     // Below this platen height the specimen has failed (failure_strain): solves stop there.
     collapse_y_ = world_.walls()[rock().bottom].p0.y + (1.0 - s_.failure_strain) * rock().h0;
 }
@@ -99,10 +106,24 @@ FirePlaten PhysicalTimeCreep::platen_at(const PhysicalTimeHoldResult& st, double
 // kLoadEventTolerance of the increment, broken there with any other within it, and its cascade solved
 // (real masses, failure on) before the ramp goes on. So the cracks of a load change do not depend on
 // the solver's fictitious path or masses. Returns the cycles it took.
+//
+// The location is bracketed: `above` is the smallest trial known to break a located bond, with the
+// ratios there. A failure ratio that grows faster than linearly in the load puts every secant short
+// of the break; after a short trial the next one is at least the bracket's midpoint, so the bracket
+// halves at least every second trial (a plain secant from `done` to the full load crept towards
+// the break in thousands of solves: issue of a ramp that "stalled" at 4.008 of 6 MPa).
 std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
     std::uint64_t cycles_used = 0;
     double done = 0.0, trial = 1.0;
     bool elastic = true;
+    double above = 2.0;  // > 1: no break bracketed
+    std::vector<BondRatio> ratios_above;
+    bool fell_short = false;
+    auto forget_bracket = [&] {
+        above = 2.0;
+        ratios_above.clear();
+        fell_short = false;
+    };
     const AssemblyPositions ramp_start = assembly_positions(world_, rock().top);
     auto after_cascade = [&](std::optional<Trouble> trouble) {
         if (!trouble) return false;
@@ -140,12 +161,24 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
         }
         const std::vector<BondRatio> after = bond_ratios(world_);
         const BondEventEstimate e = estimate_bond_events(before, after, d);
+        test_.progress(0.0, fmt::format("stage {} load ramp at {:.4g} MPa of {:.3g} (trial to {:.4g} MPa), {} breaks located "
+                                        "in {} trials, cracks {}, cycles {}",
+                                        st.record.index, (st.from_stress + done * st.increment) / 1e6, target_ / 1e6,
+                                        (st.from_stress + fraction * st.increment) / 1e6, st.load_events,
+                                        st.load_location_solves, world_.crack_counts().total(), total_cycles_));
         if (e.first_crossing > d) {  // no located bond reached its strength
             done = fraction;
             trial = 1.0;
             if (world_.cracks().size() > cracks_before) {  // a bond of a model not located in time broke in the solve
                 elastic = false;
+                forget_bracket();
                 if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
+            } else if (above <= 1.0) {  // short of a bracketed break: the secant to it, or the midpoint
+                const double gap = above - done;
+                const BondEventEstimate to_above = estimate_bond_events(after, ratios_above, gap);
+                trial = done + std::min(to_above.first_crossing + 0.5 * kLoadEventTolerance, gap);
+                if (fell_short) trial = std::max(trial, done + 0.5 * gap);
+                fell_short = true;
             }
             continue;
         }
@@ -153,17 +186,18 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
         if (d - e.first_crossing > kLoadEventTolerance) {  // retry to just past the first break
             world_ = backup;
             ++st.load_location_solves;
+            above = fraction;
+            ratios_above = after;
+            fell_short = false;
             trial = done + e.first_crossing + 0.5 * kLoadEventTolerance;
             continue;
         }
         break_bonds_due(world_, before, after, d, kLoadEventTolerance);
+        forget_bracket();
         done = fraction;
         trial = 1.0;
         ++st.load_events;
         if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
-        test_.progress(0.0, fmt::format("stage {} load ramp at {:.4g} MPa of {:.3g}, cracks {}, cycles {}", st.record.index,
-                                  (st.from_stress + done * st.increment) / 1e6, target_ / 1e6,
-                                  world_.crack_counts().total(), total_cycles_));
     }
     if (elastic) {  // an elastic load change: the predictor of the next one
         load_from_ = ramp_start;
@@ -236,7 +270,8 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
             event = true;  // one reaches its strength within the time tolerance
         }
         const std::vector<ViscousSample> after = viscous_displacements(world_);
-        const double rho = have_previous ? viscous_rate_indicator(previous_before, before, after, h_previous, h) : 0.0;
+        const double rho =
+            have_previous ? viscous_rate_indicator(previous_before, before, after, h_previous, h, rate_floor_) : 0.0;
         if (!event && have_previous && rho > 2.0 * s_.rate_tolerance && h > h_min_) {
             reject(std::max(0.3, 0.9 * s_.rate_tolerance / rho));
             h = std::max(h, h_min_);

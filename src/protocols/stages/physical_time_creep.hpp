@@ -144,6 +144,7 @@ private:
     std::uint64_t rejected_total_ = 0, cycles_step_ = 0, total_cycles_ = 0;
     // Set-up: time scales, solver settings.
     double tau_min_ = 0.0, t_wave_ = 0.0, dt_explicit_ = 0.0, h_min_ = 0.0, collapse_y_ = 0.0;
+    double rate_floor_ = 0.0;  // of the viscous-rate indicator (set from s_ by the constructor, not saved)
     double axial_stiffness_ = 0.0;  // secant axial stiffness of the last load [N/m] (coarse correction)
     std::uint64_t coarse_interval_ = 10;
     FireSettings fs_, fs_creep_;
