@@ -3,6 +3,7 @@ target_sources(creepdem PRIVATE
   cmd_analytic.cpp
   cmd_run.cpp
   cmd_sweep.cpp
+  cmd_creep_life.cpp
   cmd_bench.cpp
   cmd_fit.cpp
   cmd_compare.cpp

@@ -44,6 +44,7 @@ void register_analytic_study(CLI::App& app, Action& action);
 void register_run(CLI::App& app, Action& action);
 void register_resume(CLI::App& app, Action& action);
 void register_sweep(CLI::App& app, Action& action);
+void register_creep_life(CLI::App& app, Action& action);
 void register_bench(CLI::App& app, Action& action);
 void register_fit(CLI::App& app, Action& action);
 void register_compare(CLI::App& app, Action& action);

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
     cli::register_run(app, action);
     cli::register_resume(app, action);
     cli::register_sweep(app, action);
+    cli::register_creep_life(app, action);
     cli::register_bench(app, action);
     cli::register_fit(app, action);
     cli::register_compare(app, action);

@@ -82,6 +82,7 @@ std::string script_text(const LinePlot& plot, const std::string& png_name, const
         gp += "set ytics nomirror\nset y2tics\n";
         fmt::format_to(sink, "set y2label {}\n", gnuplot_quote(plot.y2_label));
     }
+    if (plot.log_y) gp += "set logscale y\nset format y '%.0e'\n";
     if (std::isfinite(plot.y_max)) fmt::format_to(sink, "set yrange [*:{:.17g}]\n", plot.y_max);
     if (uses_y2 && std::isfinite(plot.y2_max)) fmt::format_to(sink, "set y2range [*:{:.17g}]\n", plot.y2_max);
     for (std::size_t i = 0; i < plot.markers.size(); ++i) {
@@ -178,6 +179,11 @@ void render_png(const LinePlot& plot, const std::filesystem::path& png) {
             throw InputError(fmt::format("plot '{}': series '{}' has {} x values and {} y values", png.string(),
                                          s.label, s.x.size(), s.y.size()));
         }
+        if (plot.log_y)
+            for (double y : s.y)
+                if (!(y > 0.0))
+                    throw InputError(fmt::format("plot '{}': series '{}' has y = {:g} on a logarithmic axis", png.string(),
+                                                 s.label, y));
     }
     if (png.extension() != ".png") throw InputError(fmt::format("plot path '{}' must end in .png", png.string()));
     const std::filesystem::path gnuplot = find_on_path("gnuplot");

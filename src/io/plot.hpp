@@ -45,6 +45,7 @@ struct LinePlot {
     std::string key_position = "right bottom";  ///< gnuplot "set key" position words
     double y_max = std::numeric_limits<double>::quiet_NaN();   ///< top of the y axis; NaN = automatic
     double y2_max = std::numeric_limits<double>::quiet_NaN();  ///< top of the y2 axis; NaN = automatic
+    bool log_y = false;    ///< logarithmic y axis (every y must then be > 0)
 };
 
 /// Writes `png` with its `.gp` and `.dat` siblings (same stem). Throws InputError for an unusable

@@ -6,6 +6,7 @@ target_sources(creepdem_lab PRIVATE
   superposition.cpp
   error_metrics.cpp
   creep_fit.cpp
+  creep_life.cpp
   synthetic_lab.cpp
   curve_compare.cpp
   fit_report.cpp

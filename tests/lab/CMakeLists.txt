@@ -4,6 +4,7 @@ creepdem_add_tests(test_lab unit
   test_superposition.cpp
   test_error_metrics.cpp
   test_creep_fit.cpp
+  test_creep_life.cpp
   test_curve_compare.cpp
 )
 creepdem_add_tests(test_lab_cli cli
