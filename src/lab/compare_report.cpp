@@ -11,12 +11,6 @@
 
 namespace creepdem::lab {
 
-namespace {
-
-std::string percent(double fraction) { return std::isfinite(fraction) ? fmt::format("{:.3g} %", 100.0 * fraction) : "n/a"; }
-
-}  // namespace
-
 std::string compare_table(const SimCurve& sim, const StagedCurve& lab, const CompareResult& res) {
     std::string t;
     t += fmt::format("creepdem compare: simulation {} vs laboratory {}\n", sim.source, lab.curve.source);
@@ -26,11 +20,11 @@ std::string compare_table(const SimCurve& sim, const StagedCurve& lab, const Com
                      res.time_shift / 3600.0, res.rows.size(), res.rows_outside);
     for (const StageErrors& e : res.stages) {
         t += fmt::format("    stage {} ({:.4g} MPa, {} rows): average relative error {}, max {}, rms {:.3e}\n", e.stage,
-                         e.stress / 1e6, e.stats.count, percent(e.stats.mean_relative), percent(e.stats.max_relative),
+                         e.stress / 1e6, e.stats.count, percent_text(e.stats.mean_relative), percent_text(e.stats.max_relative),
                          e.stats.rms_absolute);
     }
     t += fmt::format("  overall: average relative error {} (max {} at line {}), rms {:.3e}\n",
-                     percent(res.overall.mean_relative), percent(res.overall.max_relative),
+                     percent_text(res.overall.mean_relative), percent_text(res.overall.max_relative),
                      lab.curve.line_numbers[res.overall.max_relative_index], res.overall.rms_absolute);
     return t;
 }

@@ -18,9 +18,9 @@ constexpr const char* kErrorDefinition =
     "0 left out), in percent; our reading of the paper's 'average error' (Xia et al. 2021, Sect. 3, Fig. 7d), see "
     "docs/calibration.md";
 
-std::string percent(double fraction) { return std::isfinite(fraction) ? fmt::format("{:.3g} %", 100.0 * fraction) : "n/a"; }
-
 }  // namespace
+
+std::string percent_text(double fraction) { return std::isfinite(fraction) ? fmt::format("{:.3g} %", 100.0 * fraction) : "n/a"; }
 
 nlohmann::json error_json(const ErrorStats& s, const StagedCurve& staged) {
     const bool has_max = s.relative_count > 0;
@@ -64,19 +64,19 @@ std::string fit_table(const StagedCurve& staged, const FitResult& fit) {
         // Above ~30 % the delta method (linear in ln p) is rough; above 100 % the data do not fix p.
         const double rel = fit.log_standard_errors[k];
         t += fmt::format("  {:<5} [{:<4}]  {:>14.6e}  ± {:>11.3e}   ({}){}\n", fit.names[i], fit.units[i], fit.values[k],
-                         fit.standard_errors[k], percent(rel),
+                         fit.standard_errors[k], percent_text(rel),
                          !(rel <= 1.0) ? "  not determined by these data" : (rel > 0.3 ? "  (rough)" : ""));
     }
     if (!fit.identifiable) {
         t += "  WARNING: the Jacobian is (nearly) rank deficient: some parameters are not determined by these data\n";
     }
     t += fmt::format("  average relative error {} (max {} at line {}), rms residual {:.3e}, s = {:.3e}\n",
-                     percent(fit.errors.mean_relative), percent(fit.errors.max_relative),
+                     percent_text(fit.errors.mean_relative), percent_text(fit.errors.max_relative),
                      staged.curve.line_numbers[fit.errors.max_relative_index], fit.errors.rms_absolute,
                      fit.residual_sigma);
     for (const StageErrors& e : fit.stage_errors) {
         t += fmt::format("    stage {} ({:.4g} MPa{}): average {}, max {}\n", e.stage, e.stress / 1e6,
-                         e.fitted ? "" : ", not fitted", percent(e.stats.mean_relative), percent(e.stats.max_relative));
+                         e.fitted ? "" : ", not fitted", percent_text(e.stats.mean_relative), percent_text(e.stats.max_relative));
     }
     t += fmt::format("  solver: Levenberg-Marquardt, {} starts, {} reached the best cost; {} after {} evaluations\n",
                      fit.starts, fit.starts_at_best, fit.status, fit.evaluations);

@@ -30,6 +30,9 @@ void model_curve(const StagedCurve& staged, const analytic::AnalyticModel& model
 /// points, labelled `data_label`) that fit.png and compare.png add their model or simulated curve to.
 LinePlot lab_strain_plot(const LabCurve& lab, const std::string& title, const std::string& data_label);
 
+/// A fraction as "12.3 %" (three digits), "n/a" when it is not finite.
+std::string percent_text(double fraction);
+
 /// Writes fit.json and fit.png (+ .gp, .dat) into `dir`; returns the paths written.
 std::vector<std::filesystem::path> write_fit_outputs(const std::filesystem::path& dir, const StagedCurve& staged,
                                                      const FitResult& fit);

@@ -9,6 +9,7 @@ creepdem_add_tests(creepdem_tests_protocols_physics physics
   test_flaws.cpp
   test_flawed_ucs.cpp
   test_lab_stages.cpp
+  test_bond_increments.cpp
 )
 creepdem_add_tests(creepdem_tests_creep_physics physics
   test_creep_run.cpp
