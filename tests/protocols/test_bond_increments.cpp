@@ -52,10 +52,11 @@ TEST(BondIncrements, DriftAtTimestepChangesIsTheClosedForm) {
     world.particles().vx[1] = 0.5 * gap * 2 * std::numbers::pi / period;
     auto& x = world.particles().x;
     const auto& bond = world.ball_table<PB>().state.at(0);
-    // Step 0 takes the first increment from the initial velocity (as if the body had arrived with
-    // it); count from its end.
+    // Step 0 takes a first increment from the initial velocity as if the body had arrived with it,
+    // though it has not moved: count the force from its end and the distance from its start.
+    const double d0 = x[1] - x[0];
     world.step();
-    const double f0 = bond.bond_fn, d0 = x[1] - x[0];
+    const double f0 = bond.bond_fn;
     double predicted = 0.0, worst = 0.0, scale = 0.0;
     double dt_last = period / 200;
     for (int n = 1; n < 2000; ++n) {
@@ -109,7 +110,9 @@ TEST(BondIncrements, DriftThroughAUniaxialTestWithTheAutomaticTimestepIsBounded)
     std::printf("dt %.4g -> %.4g s, %llu searches; bond force drift %.3g N of forces up to %.3g N (%.2g)\n", dt_before,
                 world.current_timestep(), static_cast<unsigned long long>(world.search_count()), worst, largest, worst / largest);
     ASSERT_GT(largest, 0.0);
-    EXPECT_LT(worst / largest, 1e-3);
+    // Measured 2.7e-5 of the largest bond force (2026-12-17): four times that is the bound, far below
+    // the 1e-3 to which any result is reported and below one step's increment of a bond near the peak.
+    EXPECT_LT(worst / largest, 1e-4);
 }
 
 }  // namespace
