@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The creep-life curve of the small Burger's Bonded Model specimen (docs/creep-life.md): single-stage
-# creep tests in physical time at 0.70-0.95 of the specimen's strength, each held for up to a year,
+# creep tests in physical time at 0.70-0.97 of the specimen's strength, each held for up to a year,
 # and the law t_f = A exp(-b sigma/sigma_c) fitted to their times to failure.
 #
 #   scripts/creep-life.sh [OUT] [SEED]      (default out/creep_life, seed 7: examples/creep_life/creep_life.toml)
@@ -10,7 +10,7 @@
 #    dense at 0.74-0.80, where the time to failure grows without bound (the long-term strength).
 # 3. creepdem creep-life writes OUT/creep_life.csv (stress_ratio,stress_Pa,time_to_failure_s,failed),
 #    OUT/creep_life.json (the fit) and OUT/creep_life.png (log time against the ratio).
-# About 7 minutes on two cores (2026-12-17). Re-running it reuses the runs that completed.
+# About 10 minutes on two cores (2026-12-17: 22 ratios). Re-running it reuses the runs that completed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/creep_life}
@@ -36,7 +36,7 @@ base = "$(pwd)/$base"
 seeds = [$seed]
 results = ["failed", "failure.time_in_stage_s", "stages.0.stress_Pa", "cracks_tension", "cracks_shear"]
 [grid]
-"protocol.stress_ratios" = [[0.70], [0.74], [0.76], [0.77], [0.78], [0.79], [0.80], [0.85], [0.90], [0.955], [0.96], [0.962], [0.964], [0.965], [0.968], [0.97]]
+"protocol.stress_ratios" = [[0.70], [0.74], [0.76], [0.77], [0.775], [0.78], [0.79], [0.80], [0.85], [0.90], [0.955], [0.96], [0.961], [0.962], [0.964], [0.965], [0.968], [0.97], [0.783], [0.785], [0.787]]
 "protocol.strength" = [$strength]
 TOML
 "$bin" sweep "$out/creep_life_sweep.toml" --out "$out/sweep" --jobs 2 --threads 1

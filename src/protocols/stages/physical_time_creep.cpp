@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/duration_text.hpp"
 
 namespace creepdem {
 
@@ -310,9 +311,10 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
             fail(st, CreepFailureKind::FailureStrain, fmt::format("axial strain reached failure_strain = {:g}", s_.failure_strain));
         }
         test_.progress((t_ - st.record.start_time) / st.record.duration,
-                      fmt::format("stage {} ({:.3g} MPa) {:.4g} h, h = {:.3g} s, strain {:.4g}%, cracks {}, cycles {}",
-                                  st.record.index, target_ / 1e6, t_ / 3600.0, h_used_, 100 * g.axial_strain,
-                                  world_.crack_counts().total(), total_cycles_));
+                      fmt::format("stage {} ({:.3g} MPa) {} of {}, h = {}, strain {:.4g}%, cracks {}, cycles {}",
+                                  st.record.index, target_ / 1e6, format_physical_duration(t_ - st.record.start_time),
+                                  format_physical_duration(st.record.duration), format_physical_duration(h_used_),
+                                  100 * g.axial_strain, world_.crack_counts().total(), total_cycles_));
     }
 }
 
