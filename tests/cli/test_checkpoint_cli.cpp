@@ -286,4 +286,29 @@ TEST(StrengthFirst, CreepStagesHoldTheirRatiosOfTheMeasuredStrength) {
     EXPECT_TRUE(g["strength"]["given"].get<bool>());
 }
 
+// Interrupted once its strength test has completed, the creep test resumes at the strength it measured:
+// the strength test is read back (its summary keeps its bytes: a second run would rewrite its wall
+// times) and the creep results equal those of the run left alone.
+TEST(StrengthFirst, AnInterruptedCreepTestResumesWithTheStrengthItMeasured) {
+    const creepdem::test::ScratchDir scratch("strength_resume");
+    const fs::path d = scratch.path();
+    const std::string text = head("creep_ratio_resume", "creep_group_radius = 0.48e-3\n") + creep_table(1.0) +
+                             "[protocol]\nkind = \"creep\"\nstress_ratios = [0.5, 0.625, 0.75]\nduration = \"6 h\"\n"
+                             "strength_strain_rate = 2.0\nsolver = \"implicit\"\nequilibrium_tolerance = 1e-4\n"
+                             "rate_tolerance = 0.4\n[output]\nvtk = false\n";
+    write(d / "ratio.toml", text);
+    const Exit reference = creepdem({"run", "ratio.toml", "--out", "reference", "--quiet", "--no-pictures"}, d);
+    ASSERT_EQ(reference.code, 0) << reference.err;
+    const fs::path strength = d / "stopped" / "strength" / "summary.json";
+    const Exit stopped = creepdem::test::run_child({"run", "ratio.toml", "--out", "stopped", "--quiet", "--no-pictures"}, d,
+                                                   SIGINT, 0.0, CREEPDEM_BINARY, [&] { return fs::exists(strength); });
+    ASSERT_EQ(stopped.code, 130) << "the creep part ended before the signal: " << stopped.err;
+    ASSERT_TRUE(fs::exists(d / "stopped" / "checkpoint.bin"));
+    const std::string measured = slurp(strength);
+    const Exit resumed = creepdem({"resume", "stopped", "--quiet"}, d);
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_EQ(slurp(strength), measured) << "the strength test ran again";
+    expect_same_results(d / "reference", d / "stopped");
+}
+
 }  // namespace
