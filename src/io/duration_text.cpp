@@ -39,10 +39,9 @@ std::optional<double> parse_duration(std::string_view text) {
 }
 
 std::string format_physical_duration(double seconds) {
-    for (const auto& [name, unit] : kUnits) {
-        if (std::abs(seconds) >= unit || name == "s") return fmt::format("{:.3g} {}", seconds / unit, name);
-    }
-    return fmt::format("{:.3g} s", seconds);
+    for (const auto& [name, unit] : kUnits)
+        if (std::abs(seconds) >= unit) return fmt::format("{:.3g} {}", seconds / unit, name);
+    return fmt::format("{:.3g} s", seconds);  // below a second
 }
 
 }  // namespace creepdem

@@ -168,13 +168,16 @@ Vec2 TableReader::vec2_or(std::string_view key, Vec2 fallback, Range range) {
     return has(key) ? vec2(key, range) : (get(key), fallback);
 }
 
-std::vector<double> TableReader::numbers(std::string_view key, Range range) {
+std::vector<double> TableReader::numbers(std::string_view key, Range range) { return list(key, range, false); }
+
+std::vector<double> TableReader::list(std::string_view key, Range range, bool as_durations) {
+    const char* what = as_durations ? "durations" : "numbers";
     const toml::node* n = get(key);
-    if (!n) fail(key, "missing required key (expected an array of numbers)");
+    if (!n) fail(key, fmt::format("missing required key (expected an array of {})", what));
     const auto* a = n->as_array();
-    if (!a || a->empty()) throw InputError(fmt::format("{}: {}: expected a non-empty array of numbers", where(n), key_name(key)));
+    if (!a || a->empty()) throw InputError(fmt::format("{}: {}: expected a non-empty array of {}", where(n), key_name(key), what));
     std::vector<double> out;
-    for (const auto& e : *a) out.push_back(to_number(key, e, range));
+    for (const auto& e : *a) out.push_back(as_durations ? to_duration(key, e, range) : to_number(key, e, range));
     return out;
 }
 
@@ -199,15 +202,7 @@ double TableReader::duration(std::string_view key, Range range) {
     return to_duration(key, *n, range);
 }
 
-std::vector<double> TableReader::durations(std::string_view key, Range range) {
-    const toml::node* n = get(key);
-    if (!n) fail(key, "missing required key (expected an array of durations)");
-    const auto* a = n->as_array();
-    if (!a || a->empty()) throw InputError(fmt::format("{}: {}: expected a non-empty array of durations", where(n), key_name(key)));
-    std::vector<double> out;
-    for (const auto& e : *a) out.push_back(to_duration(key, e, range));
-    return out;
-}
+std::vector<double> TableReader::durations(std::string_view key, Range range) { return list(key, range, true); }
 
 TableReader TableReader::table(std::string_view key) {
     auto t = optional_table(key);

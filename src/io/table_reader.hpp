@@ -99,6 +99,8 @@ private:
     std::string key_name(std::string_view key) const;
     double to_number(std::string_view key, const toml::node& node, Range range) const;
     double to_duration(std::string_view key, const toml::node& node, Range range) const;
+    /// numbers() or durations(): a non-empty array, each element read as one.
+    std::vector<double> list(std::string_view key, Range range, bool as_durations);
 
     const toml::table* table_;
     std::string file_, path_;

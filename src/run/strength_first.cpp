@@ -24,8 +24,7 @@ std::optional<double> completed_strength(const std::filesystem::path& dir) {
     return (*results)["ucs_Pa"].get<double>();
 }
 
-}  // namespace
-
+// The uniaxial (triaxial when confined) test of the creep scenario's specimen and contacts.
 Scenario strength_scenario(const Scenario& creep) {
     const auto& c = std::get<CreepProtocolDef>(creep.protocol);
     UniaxialProtocolDef u;
@@ -40,16 +39,18 @@ Scenario strength_scenario(const Scenario& creep) {
     return s;
 }
 
+}  // namespace
+
 StrengthFirst with_measured_strength(const Scenario& creep, const Specimen& specimen, const RecorderOptions& options) {
     const std::filesystem::path dir = strength_dir(options.dir);
-    const double given = std::get<CreepProtocolDef>(creep.protocol).given_strength;
-    std::optional<double> strength = given > 0.0        ? std::optional<double>(given)
-                                     : options.resume ? completed_strength(dir)
-                                                      : std::nullopt;
+    const auto& protocol = std::get<CreepProtocolDef>(creep.protocol);
+    std::optional<double> strength = protocol.given_strength > 0.0 ? std::optional<double>(protocol.given_strength)
+                                     : options.resume               ? completed_strength(dir)
+                                                                    : std::nullopt;
     if (!strength) {
         std::fprintf(stderr, "%s: the specimen's strength first (a %s test at %g /s, into %s)\n", creep.name.c_str(),
-                     std::get<CreepProtocolDef>(creep.protocol).confining_stress > 0.0 ? "triaxial" : "uniaxial",
-                     std::get<CreepProtocolDef>(creep.protocol).strength_strain_rate, dir.string().c_str());
+                     protocol.confining_stress > 0.0 ? "triaxial" : "uniaxial", protocol.strength_strain_rate,
+                     dir.string().c_str());
         RecorderOptions o = options;
         o.dir = dir;
         o.checkpoint.reset();  // short; run again if interrupted

@@ -15,9 +15,6 @@ namespace creepdem {
 /// The strength test's folder inside a creep run's.
 inline std::filesystem::path strength_dir(const std::filesystem::path& run_dir) { return run_dir / "strength"; }
 
-/// The scenario of the strength test of a creep scenario with stress_ratios.
-Scenario strength_scenario(const Scenario& creep);
-
 /// Runs (or, when `options.resume` is set and it completed, reads) the strength test. Returns the
 /// creep scenario with every stage's stress = its ratio x the strength and measured_strength set, or,
 /// when the strength test was interrupted, its exit code (the creep test then does not start).

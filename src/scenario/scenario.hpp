@@ -72,7 +72,7 @@ struct CreepProtocolDef {
     /// [Pa] the strength the ratios are of, when known (a strength test of the same specimen run
     /// before: its ucs_Pa); 0 = measure it first. A study of many ratios measures it once.
     double given_strength = 0.0;
-    double measured_strength = 0.0;      ///< [Pa] set by the strength test (0: stresses were given)
+    double measured_strength = 0.0;      ///< [Pa] the strength the stages were set from, measured or given (0: stresses were given)
     /// Time scale k: physical seconds per simulated second. Every viscosity is divided by k, so a stage
     /// of physical duration T runs T/k of simulated time (docs/theory/time-scale.md; docs/creep.md).
     double time_scale = 1.0;

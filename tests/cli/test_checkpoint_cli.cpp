@@ -252,17 +252,21 @@ TEST(Checkpoints, BranchStartsFromTheStateAFinishedTestLeft) {
 
 namespace {
 
+// A physical-time creep test of the tiny specimen at `ratios` of its strength (measured at 2 /s), loose
+// tolerances.
+std::string creep_at_ratios(const std::string& name, const std::string& ratios, const std::string& duration) {
+    return head(name, "creep_group_radius = 0.48e-3\n") + creep_table(1.0) + "[protocol]\nkind = \"creep\"\nstress_ratios = " +
+           ratios + "\nduration = \"" + duration + "\"\nstrength_strain_rate = 2.0\nsolver = \"implicit\"\n" +
+           "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
+}
+
 // [protocol] stress_ratios: the strength test runs first on the same specimen (into DIR/strength), and
 // every stage holds its ratio times the peak stress it measured; with [protocol] strength given, no
 // strength test runs and the ratios are of that value.
 TEST(StrengthFirst, CreepStagesHoldTheirRatiosOfTheMeasuredStrength) {
     const creepdem::test::ScratchDir scratch("strength_first");
     const fs::path d = scratch.path();
-    const std::string text = head("creep_ratio_tiny", "creep_group_radius = 0.48e-3\n") + creep_table(1.0) +
-                             "[protocol]\nkind = \"creep\"\nstress_ratios = [0.5, 0.625]\nduration = \"1 h\"\n"
-                             "strength_strain_rate = 2.0\nsolver = \"implicit\"\nequilibrium_tolerance = 1e-4\n"
-                             "rate_tolerance = 0.4\n[output]\nvtk = false\n";
-    write(d / "ratio.toml", text);
+    write(d / "ratio.toml", creep_at_ratios("creep_ratio_tiny", "[0.5, 0.625]", "1 h"));
     const Exit measured = creepdem({"run", "ratio.toml", "--out", "measured", "--quiet", "--no-pictures"}, d);
     ASSERT_EQ(measured.code, 0) << measured.err;
     const auto strength = nlohmann::json::parse(slurp(d / "measured" / "strength" / "summary.json"));
@@ -292,11 +296,7 @@ TEST(StrengthFirst, CreepStagesHoldTheirRatiosOfTheMeasuredStrength) {
 TEST(StrengthFirst, AnInterruptedCreepTestResumesWithTheStrengthItMeasured) {
     const creepdem::test::ScratchDir scratch("strength_resume");
     const fs::path d = scratch.path();
-    const std::string text = head("creep_ratio_resume", "creep_group_radius = 0.48e-3\n") + creep_table(1.0) +
-                             "[protocol]\nkind = \"creep\"\nstress_ratios = [0.5, 0.625, 0.75]\nduration = \"6 h\"\n"
-                             "strength_strain_rate = 2.0\nsolver = \"implicit\"\nequilibrium_tolerance = 1e-4\n"
-                             "rate_tolerance = 0.4\n[output]\nvtk = false\n";
-    write(d / "ratio.toml", text);
+    write(d / "ratio.toml", creep_at_ratios("creep_ratio_resume", "[0.5, 0.625, 0.75]", "6 h"));
     const Exit reference = creepdem({"run", "ratio.toml", "--out", "reference", "--quiet", "--no-pictures"}, d);
     ASSERT_EQ(reference.code, 0) << reference.err;
     const fs::path strength = d / "stopped" / "strength" / "summary.json";

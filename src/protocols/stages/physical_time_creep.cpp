@@ -24,8 +24,6 @@ PhysicalTimeCreep::PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& 
     // Quasi-static check (docs/theory/physical-time-creep.md §6): the fastest viscous time must be
     // >= 100 x the elastic wave transit time, the height over the P-wave speed of the specimen.
     tau_min_ = creepdem::shortest_viscous_time(world_);
-    double r_mean = 0.0;
-    for (double r : world_.particles().radius) r_mean += r / static_cast<double>(world_.particles().size());
     dt_explicit_ = world_.timestep();
     t_wave_ = creepdem::wave_transit_time(world_, rock().h0, rock().area * rock().h0);
     if (!(tau_min_ >= 100.0 * t_wave_)) {
@@ -39,6 +37,8 @@ PhysicalTimeCreep::PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& 
     // by the last load (none before the first): every 2 H/d cycles, H/d the grain diameters across the
     // height (a solver setting, measured; a FIRE cycle is not a time step of the real masses, and a
     // wave crosses H/d grains in about H/d critical steps of the scaled ones).
+    double r_mean = 0.0;
+    for (double r : world_.particles().radius) r_mean += r / static_cast<double>(world_.particles().size());
     const double grains_across = rock().h0 / (2.0 * r_mean);
     coarse_interval_ = std::max<std::uint64_t>(
         10, static_cast<std::uint64_t>(2.0 * grains_across * world_.critical_timestep() / dt_explicit_));
@@ -49,8 +49,8 @@ PhysicalTimeCreep::PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& 
     fs_creep_.density_scaling = true;
     h_min_ = s_.min_step_factor * tau_min_;
     // The rate indicator's floor (implicit_creep.hpp): its noise, about 2 x the equilibrium tolerance
-    // relative to the viscous displacement, must stay a tenth of the rate tolerance; and never
-    // coarser than 1e-3 (a step's viscous increment below 1e-3 of the displacement is not controlled).
+    // relative to the viscous displacement, must stay a tenth of the rate tolerance; never coarser than
+    // 1e-3 (a step's viscous increment below 1e-3 of the displacement is not controlled), never below 1e-6.
     rate_floor_ = std::min(1e-3, std::max(1e-6, 20.0 * s_.equilibrium_tolerance / std::max(s_.rate_tolerance, 1e-12)));
     // Below this platen height the specimen has failed (failure_strain): solves stop there.
     collapse_y_ = world_.walls()[rock().bottom].p0.y + (1.0 - s_.failure_strain) * rock().h0;
