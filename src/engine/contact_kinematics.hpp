@@ -22,6 +22,16 @@ struct ContactGeometry {
     double gap;           ///< surface gap at creation [m] (< 0 when overlapping)
 };
 
+/// How the contact laws are evaluated in a solve of the physical-time solver (World::set_trial_step;
+/// docs/creep-physical-time.md, "Friction in the solves").
+enum class TrialStep : unsigned char {
+    None,           ///< explicit cycling: every law cycle by cycle
+    Cascade,        ///< a cascade, clock frozen: the Burgers networks elastic from the committed state
+                    ///< (dashpots locked); friction follows the cascade's path, cycle by cycle
+    ReturnMapping,  ///< a creep step or a load solve: every path-dependent law (friction, the Burgers
+                    ///< networks) from the state committed when the solve began plus the total increment
+};
+
 struct ContactKinematics {
     double nx, ny;        ///< unit normal, body 1 -> body 2
     double overlap;       ///< R1 + R2 - distance [m]; > 0 when touching
@@ -31,6 +41,10 @@ struct ContactKinematics {
     double dus;           ///< shear displacement increment along t [m] (= vs dt)
     double dtheta;        ///< relative rotation increment (omega2 - omega1) dt [rad]
     bool bonds_may_break = true;  ///< false while the World suspends parallel-bond failure (World::set_bond_failure)
+    /// The solve of the physical-time solver this update is part of (World::set_trial_step); None in
+    /// explicit cycling. With ReturnMapping the solver's pseudo-path does not enter the result
+    /// (docs/theory/physical-time-creep.md §6, Pitfall 7).
+    TrialStep trial = TrialStep::None;
 };
 
 struct ContactForce {

@@ -134,6 +134,12 @@ public:
     /// solver evaluates bonds elastically in a trial step and locates their failures in time itself.
     void set_bond_failure(bool on) { bond_failure_ = on; }
     bool bond_failure() const { return bond_failure_; }
+    /// Opens (ReturnMapping, Cascade) or closes (None) a trial step of the physical-time creep solver
+    /// (ContactKinematics::trial): while open, the laws are evaluated from the state committed when it
+    /// opened, and a contact made by a search joins the step at its birth. The models commit and book
+    /// their dissipation in their end_creep_step (contact_model.hpp).
+    void set_trial_step(TrialStep mode) { trial_step_ = mode; }
+    TrialStep trial_step() const { return trial_step_; }
 
     // ---- state ------------------------------------------------------------------------------
     ParticleStore& particles() { return p_; }
@@ -245,6 +251,7 @@ private:
     double wall_move_ = 0.0;                 // max wall displacement since the last search
     bool needs_search_ = true;
     bool bond_failure_ = true;  // parallel bonds may break (set_bond_failure)
+    TrialStep trial_step_ = TrialStep::None;  // the physical-time solver's solve in progress (set_trial_step)
     std::uint64_t searches_ = 0;
 
     // Force slots and their per-particle gather lists (CSR). Entry = slot << 1 | (1 if body 2).

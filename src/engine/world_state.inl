@@ -60,7 +60,7 @@ void BasicWorld<Models>::state_fields(Archive& a) {
     raw_vector(a, x_ref_);
     raw_vector(a, y_ref_);
     raw_vector(a, wall_ref_);
-    raw_all(a, skin_, max_disp_, wall_move_, needs_search_, bond_failure_, searches_);
+    raw_all(a, skin_, max_disp_, wall_move_, needs_search_, bond_failure_, trial_step_, searches_);
     raw_vector(a, slots_);
     raw_vector(a, table_offset_);
     raw_vector(a, gather_start_);

@@ -129,6 +129,7 @@ template <class Models>
 void BasicWorld<Models>::compute_forces() {
     const double dt = dt_;
     const bool may_break = bond_failure_;
+    const TrialStep trial = trial_step_;
     const double* px = p_.x.data();
     const double* py = p_.y.data();
     const double* pvx = p_.vx.data();
@@ -164,6 +165,7 @@ void BasicWorld<Models>::compute_forces() {
             kin.dus = kin.vs * dt;
             kin.dtheta = (pw[j] - pw[i]) * dt;
             kin.bonds_may_break = may_break;
+            kin.trial = trial;
             const ContactForce f = M::update(states[k], kin, dt);
             if constexpr (ReportsCracks<M>) broke |= M::crack_pending(states[k]) ? 1 : 0;
             // Force on j = fn n + fs t; moments from the arms: M_i = -a_i fs, M_j = -a_j fs.
@@ -199,6 +201,7 @@ void BasicWorld<Models>::compute_forces() {
             kin.dus = kin.vs * dt;
             kin.dtheta = pw[i] * dt;
             kin.bonds_may_break = may_break;
+            kin.trial = trial;
             const ContactForce f = M::update(t.state[k], kin, dt);
             out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, 0.0, -aj * f.fs + f.moment};
         }

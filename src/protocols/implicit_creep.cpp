@@ -6,6 +6,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "core/error.hpp"
 #include "engine/models/contact_model.hpp"
 
 namespace creepdem {
@@ -38,25 +39,53 @@ void for_each_bond_table(World& world, F&& f) {
 template <class Table>
 using ModelOf = typename std::remove_reference_t<Table>::ModelType;
 
+// Calls f(table) for the ball table, then the wall table, of every model, in model-list order. Every
+// model must have the trial-step hook: a path-dependent law left out would remember the solver's path.
+template <class F>
+void for_each_trial_table(World& world, F&& f) {
+    for_each_model<ModelList>([&](auto, auto tag) {
+        using M = typename decltype(tag)::type;
+        static_assert(TrialStepModel<M>, "a contact model must have begin_creep_step/end_creep_step (contact_model.hpp)");
+        f(world.ball_table<M>());
+        f(world.wall_table<M>());
+    });
+}
+
 }  // namespace
 
-void begin_creep_step(World& world, double h) {
-    for_each_creep_table(world, [&](auto& t, bool) {
-        for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
-    });
+void begin_creep_step(World& world, double h, TrialStep mode) {
+    CREEPDEM_ASSERT(mode != TrialStep::None);
+    if (mode == TrialStep::ReturnMapping) {
+        for_each_trial_table(world, [&](auto& t) {
+            for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
+        });
+    } else {  // a cascade: only the viscous networks are held; friction follows the path
+        for_each_creep_table(world, [&](auto& t, bool) {
+            for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
+        });
+    }
+    world.set_trial_step(mode);
 }
 
 void end_creep_step(World& world) {
-    for_each_creep_table(world, [&](auto& t, bool) {
-        for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
-    });
+    if (world.trial_step() == TrialStep::ReturnMapping) {
+        for_each_trial_table(world, [&](auto& t) {
+            for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
+        });
+    } else if (world.trial_step() == TrialStep::Cascade) {
+        for_each_creep_table(world, [&](auto& t, bool) {
+            for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
+        });
+    }
+    world.set_trial_step(TrialStep::None);
 }
 
 FireResult creep_step(World& world, double h, const FireSettings& fire, std::optional<FirePlaten> platen,
-                      const FireStart* start) {
-    begin_creep_step(world, h);
+                      const FireStart* start, TrialStep mode) {
+    begin_creep_step(world, h, mode);
     const FireResult r = fire_relax(world, fire, platen, start);
     if (r.converged) end_creep_step(world);
+    else world.set_trial_step(TrialStep::None);  // the caller restores the committed state or stops
     return r;
 }
 

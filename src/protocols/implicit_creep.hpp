@@ -15,16 +15,20 @@
 
 namespace creepdem {
 
-/// Starts a creep step of length h [s] at every active Burgers contact (ball-ball and ball-wall).
-void begin_creep_step(World& world, double h);
-/// Commits the step at every Burgers contact still in it.
+/// Opens a trial step of length h [s] (h = 0: the clock frozen, dashpots locked) at every contact,
+/// ball-ball and ball-wall (World::set_trial_step; docs/creep-physical-time.md, "Friction in the
+/// solves"). ReturnMapping (creep steps, load solves): the Burgers networks relax over h, the frictional
+/// laws keep their committed shear force, and every law is evaluated from that state and the total
+/// increment. Cascade: only the Burgers networks are held (h = 0); friction follows the cascade's path.
+void begin_creep_step(World& world, double h, TrialStep mode = TrialStep::ReturnMapping);
+/// Commits the step at every contact: the converged trial is the new state, its dissipation booked.
 void end_creep_step(World& world);
 
 /// One creep step: begin, FIRE to equilibrium, end. On failure to converge the World is left as the
 /// solve left it (the caller restores its copy).
 /// With `start`, the solve begins from the predicted positions (fire.hpp).
 FireResult creep_step(World& world, double h, const FireSettings& fire, std::optional<FirePlaten> platen,
-                      const FireStart* start = nullptr);
+                      const FireStart* start = nullptr, TrialStep mode = TrialStep::ReturnMapping);
 
 /// Positions of the grains and of a platen, for the linear predictor of the next creep step.
 struct AssemblyPositions {

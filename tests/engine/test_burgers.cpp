@@ -471,6 +471,36 @@ TEST(BurgersModel, FrictionCapsTheShearForceAndKeepsTheStateConsistent) {
     EXPECT_NEAR(r.shear.kelvin, cs.kelvin_compliance * cap, 1e-20);
 }
 
+// A contact the search makes while a trial step of the physical-time solver is open (it was not there
+// when the step began, so the step's begin never saw it) joins the step at its first touch: elastic,
+// dashpots locked, however many pseudo-cycles follow and whatever their dt. Without that its dashpots
+// would flow over the solver's fictitious time (tau_K = 1e-4 s here, pseudo-cycles of 1e-3 s).
+TEST(BurgersModel, ContactBornInsideATrialStepStaysElasticUntilTheStepEnds) {
+    const BurgersDirection n{1e6, 1e2, 2e6, 1e3}, t{4e5, 4e1, 8e5, 2e3};
+    auto s = BurgersModel::create(constants_params(n, t, 0.5), pair_geometry(1e-3, 1e-3));
+    ASSERT_FALSE(s.step.on);
+    const double overlap = 1e-6, dt = 1e-3;
+    ContactKinematics k = kin(overlap, 0.0, 0.0);
+    k.trial = TrialStep::ReturnMapping;
+    BurgersModel::update(s, k, dt);  // first touch: f = Km overlap
+    for (int c = 0; c < 100; ++c) {  // then 0.5 um more overlap, and 0.1 um of shear within the cap
+        k.overlap = overlap + (c + 1) * 0.005e-6;
+        k.dun = 0.005e-6;
+        k.dus = 0.001e-6;
+        BurgersModel::update(s, k, dt);
+    }
+    // Elastic in both directions: f = Km x the total displacement, no Kelvin or dashpot motion.
+    EXPECT_NEAR(s.fn, n.maxwell_stiffness * 1.5e-6, 1e-9 * n.maxwell_stiffness * 1.5e-6);
+    EXPECT_NEAR(s.fs, -t.maxwell_stiffness * 0.1e-6, 1e-9 * t.maxwell_stiffness * 0.1e-6);
+    EXPECT_EQ(s.normal.kelvin, 0.0);
+    EXPECT_NEAR(s.normal.dashpot, 0.0, 1e-22);
+    EXPECT_EQ(s.shear.kelvin, 0.0);
+    EXPECT_NEAR(s.shear.dashpot, 0.0, 1e-22);
+    // The step ends: committed, and the next step relaxes it (the dashpots flow over h only).
+    BurgersModel::end_creep_step(s);
+    EXPECT_FALSE(s.step.on);
+}
+
 // Tension mode None (default, PFC M_t = 1) and Allowed (M_t = 0), with a Maxwell-only normal network
 // (Kelvin locked, +inf): Km = 1e6 N/m, Cm = 1e3 N s/m (tau_M = 1 ms), dt = 1e-5 s.
 TEST(BurgersModel, TensionModes) {

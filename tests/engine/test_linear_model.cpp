@@ -1,6 +1,8 @@
 // The linear contact kernel alone: stiffness from the deformability method, Coulomb cap, opening.
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+
 #include "engine/models/linear.hpp"
 
 namespace creepdem {
@@ -38,6 +40,54 @@ TEST(LinearModel, ShearForceIsCappedByFrictionAndSlipEnergyIsCounted) {
     EXPECT_DOUBLE_EQ(f.fs, -0.4);
     // Elastic part of the increment: (0.4 - 0.25)/ks = 0.3 um; slip 0.7 um at mean force 0.325 N.
     EXPECT_NEAR(s.slip_energy, 0.325 * 0.7e-6, 1e-18);
+}
+
+// Inside a trial step of the physical-time solver the shear force is a return mapping from the force
+// committed when the step began: Fs = clamp(Fs0 - ks sum(dus), +-mu Fn), whatever the pseudo-path.
+// A path that overshoots the cap and comes back is where the incremental law remembers the path.
+TEST(LinearModel, TrialStepShearForceIsAFunctionOfTheTotalIncrementOnly) {
+    LinearModel::Params p;
+    p.normal_stiffness = 1.0e6;
+    p.shear_stiffness = 5.0e5;
+    p.friction = 0.4;
+    ContactKinematics k{.nx = 1, .ny = 0, .overlap = 1e-6, .vn = 0, .vs = 0, .dun = 0, .dus = 0, .dtheta = 0};  // Fn = 1 N, cap 0.4 N
+    auto committed = LinearModel::create(p, pair_geometry(1e-3, 1e-3));
+    k.dus = 0.4e-6;  // committed state: Fs0 = -0.2 N (elastic)
+    LinearModel::update(committed, k, 1.0);
+    ASSERT_DOUBLE_EQ(committed.fs, -0.2);
+    // Path A: out to +2 um (trial -1.2 N, far past the cap) and back by 1.5 um: total +0.5 um.
+    // Path B: straight to +0.5 um. Closed form for both: clamp(-0.2 - 5e5 * 0.5e-6) = -0.45 -> -0.4 N.
+    // Path C: out to +2 um and back by 2.2 um: total -0.2 um, Fs = -0.2 + 0.1 = -0.1 N (no slip).
+    auto run = [&](std::initializer_list<double> increments, bool trial) {
+        auto s = committed;
+        k.trial = trial ? TrialStep::ReturnMapping : TrialStep::None;
+        if (trial) LinearModel::begin_creep_step(s, 10.0);
+        for (double d : increments) {
+            k.dus = d;
+            LinearModel::update(s, k, 1.0);
+        }
+        return s;
+    };
+    const auto a = run({1.0e-6, 1.0e-6, -0.75e-6, -0.75e-6}, true);
+    const auto b = run({0.5e-6}, true);
+    const auto c = run({1.0e-6, 1.0e-6, -1.1e-6, -1.1e-6}, true);
+    EXPECT_NEAR(a.fs, -0.4, 1e-15);
+    EXPECT_NEAR(b.fs, -0.4, 1e-15);
+    EXPECT_NEAR(c.fs, -0.1, 1e-15);
+    // The incremental law on path A slips at the cap on the way out and unloads elastically from it:
+    // -0.4 + 5e5 * 1.5e-6 = +0.35 N, 0.75 N away from the return mapping's answer.
+    const auto a_incremental = run({1.0e-6, 1.0e-6, -0.75e-6, -0.75e-6}, false);
+    EXPECT_NEAR(a_incremental.fs, 0.35, 1e-15);
+    // The trial books no slip while it runs; end_creep_step books the step's: elastic part
+    // (Fs0 - Fs)/ks = 0.4 um of 0.5 um, slip 0.1 um at the mean force 0.3 N.
+    EXPECT_EQ(a.slip_energy, committed.slip_energy);
+    auto ended = a;
+    LinearModel::end_creep_step(ended);
+    EXPECT_NEAR(ended.slip_energy - committed.slip_energy, 0.3 * 0.1e-6, 1e-21);
+    EXPECT_EQ(ended.fs, a.fs);  // the converged trial is the committed state
+    auto ended_c = c;
+    LinearModel::end_creep_step(ended_c);
+    EXPECT_NEAR(ended_c.slip_energy, committed.slip_energy, 1e-21);  // no slip on path C
 }
 
 TEST(LinearModel, NoTensionAndShearResetWhenOpen) {

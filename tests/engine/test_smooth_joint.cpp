@@ -5,6 +5,7 @@
 // (it goes through the global frame and the centre-line frame and back), so comparisons allow 1e-12
 // relative error: a few ulp of rounding per operation, far below any physical difference tested.
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
 
@@ -151,6 +152,56 @@ TEST(SmoothJointModel, DilationRaisesTheNormalForceBySlipTimesTanPsi) {
     expect_rel(s.joint_fn, fn_dilated, fn);
     expect_rel(s.joint_fs, -0.4 * fn, fn);  // capped with the normal force before dilation
     expect_rel(s.overlap, delta + slip * std::tan(10.0 * kDeg), delta);
+}
+
+// Inside a trial step of the physical-time solver the unbonded joint is a return mapping from the
+// joint committed when the step began: a path out past the cap and back gives the slip and dilation
+// of its total increment only, equal to the one-increment result (the dilation test's closed form).
+TEST(SmoothJointModel, TrialStepSlipAndDilationAreThoseOfTheTotalIncrement) {
+    SJ::Params p = joint(0.0);
+    p.dilation_angle_deg = 10.0;
+    const double tan_psi = std::tan(10.0 * kDeg);
+    auto committed = SJ::create(p, pair_geometry(0.4e-3, 0.4e-3));
+    const double beta = 90.0;  // n = n_j = (0, 1), t_j = (-1, 0)
+    SJ::update(committed, moved(beta, 0.0, 0.0, 0.0), 1.0);
+    const double delta = 4e-8;
+    SJ::update(committed, moved(beta, delta, 0.0, -delta), 1.0);
+    const double fn = committed.kn_area * delta;
+    const double unit = 0.4 * fn / committed.ks_area;  // the elastic range of the shear displacement
+    auto trial = [&](std::initializer_list<double> steps_along_tj) {
+        auto s = committed;
+        SJ::begin_creep_step(s, 5.0);
+        for (double u : steps_along_tj) {
+            ContactKinematics k = moved(beta, delta, -u, 0.0);  // +u along t_j
+            k.trial = TrialStep::ReturnMapping;
+            SJ::update(s, k, 1.0);
+        }
+        return s;
+    };
+    // 3 elastic ranges in total, reached directly or by going out to 8 and coming back by 5.
+    const auto direct = trial({3.0 * unit});
+    const auto detour = trial({4.0 * unit, 4.0 * unit, -2.5 * unit, -2.5 * unit});
+    const double slip = 2.0 * unit;  // 3 ranges minus the elastic one
+    for (const auto* s : {&direct, &detour}) {
+        expect_rel(s->joint_fs, -0.4 * fn, fn);
+        expect_rel(s->joint_fn, fn + s->kn_area * slip * tan_psi, fn);
+        expect_rel(s->overlap, delta + slip * tan_psi, delta);
+    }
+    // Ended, the step books its slip once, as the incremental law books one increment from the committed
+    // joint to the same end: the mean of the start and end shear forces (0 and mu F_n) times the slip,
+    // minus the energy the dilation stores.
+    auto ended = detour;
+    SJ::end_creep_step(ended);
+    const double fn_dilated = fn + ended.kn_area * slip * tan_psi;
+    const double work = 0.5 * 0.4 * fn * slip - (fn_dilated * fn_dilated - fn * fn) / (2.0 * ended.kn_area);
+    auto one_increment = committed;
+    SJ::update(one_increment, moved(beta, delta, -3.0 * unit, 0.0), 1.0);
+    EXPECT_NEAR(ended.slip_energy - committed.slip_energy, work, 1e-9 * std::abs(work));
+    EXPECT_NEAR(ended.slip_energy, one_increment.slip_energy, 1e-9 * std::abs(work));
+    // The incremental law on the detour slips on the way out and dilates by that slip (8 - 1 ranges).
+    auto incremental = committed;
+    for (double u : {4.0 * unit, 4.0 * unit, -2.5 * unit, -2.5 * unit}) SJ::update(incremental, moved(beta, delta, -u, 0.0), 1.0);
+    EXPECT_GT(incremental.overlap - detour.overlap, 4.0 * unit * tan_psi);
 }
 
 TEST(SmoothJointModel, UnbondedJointCarriesNoTension) {

@@ -1,23 +1,24 @@
 // The physical-time creep solver (solver = "implicit") against the explicit time-scaled scheme
 // (docs/theory/physical-time-creep.md §8, T3): a tiny bonded BBM specimen (10 mm x 20 mm, ~400
 // grains, strong bonds: none breaks), one stage of 5 shortest viscous times. The explicit runs at
-// separations S = tau_min/(k t_wave) = 400, 800, 1600 are extrapolated to S -> infinity assuming an
-// error ~ 1/S (Richardson on the two finest); the implicit creep curve must lie on the extrapolated one.
+// separations S = tau_min/(k t_wave) = 100, 200, 400 (t_wave = H/c_p, §6) are extrapolated to
+// S -> infinity assuming an error ~ 1/S (Richardson on the two finest); the implicit creep curve must
+// lie on the extrapolated one. Twice: with the grain friction of Table 7, and without friction.
 //
 // Alignment of the two schemes (measured while writing this test; docs/creep-physical-time.md, Tests):
 //  - The load. The implicit solver applies the stage stress with the clock frozen; the explicit one
 //    ramps it with the platen servo. With the default servo (servo_relaxation 0.5) the ramp is dynamic:
-//    it settles in ~60-110 elastic transit times but its overshoot leaves a permanent extra strain of
-//    1.6e-5 (13 % of this stage's creep) that does not depend on S, so the explicit error did not shrink
-//    with S (at S = 100, 200, 400 the stage-end error was +4.8, +5.5, +5.9 % of the stage creep). The
-//    explicit runs here use servo_relaxation 0.05: no overshoot (an offset below 5e-7 at S = 1e5).
-//  - The separations. That quasi-static ramp settles (stress error 1e-3) in ~460 transit times, i.e.
-//    4.6 tau_min at S = 100: nearly the whole stage. S = 100, 200, 400 (the reference plan) cannot give a
-//    quasi-static load shorter than tau_min, so the test uses S = 400, 800, 1600.
+//    its overshoot leaves a permanent extra strain of 1.6e-5 (13 % of this stage's creep) that does not
+//    depend on S, so the explicit error did not shrink with S. The explicit runs here use
+//    servo_relaxation 0.05: no overshoot (an offset below 5e-7 at S = 1e5).
+//  - The separations. That quasi-static ramp settles (stress error 1e-3) in ~65 transit times, 0.65
+//    tau_min at S = 100, so the reference plan's S = 100, 200, 400 can be used. (Until 2026-12-17 t_wave
+//    was estimated 7x too short, and the test needed S = 400, 800, 1600 of that estimate, about the same
+//    real separations as today's 56 .. 225.)
 //  - The samples. The curves are compared at the implicit run's own step times (no interpolation of
 //    its steps, which grow to 0.2 of the stage), the explicit histories interpolated linearly there
 //    (>= 180 rows in the stage, spacing <= 30 s: error < 1e-4 of the creep), from t = tau_min on, when
-//    the S = 800 run's load ramp is over; before, the S = 800 and 1600 runs are still ramping.
+//    the S = 200 run's load ramp is over; before, the S = 200 and 400 runs are still ramping.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -87,33 +88,51 @@ double strain_at(const StageCurve& c, double x) {
     return c.strain[i - 1] + (c.strain[i] - c.strain[i - 1]) * (x - c.t[i - 1]) / (c.t[i] - c.t[i - 1]);
 }
 
-TEST(CreepImplicitVsExplicit, CreepCurveEqualsTheExplicitSchemeExtrapolatedToFullSeparation) {
+// T3 at one grain friction coefficient (the Table 7 tables' 0.5, or 0 for every grain contact: the
+// linear part of the bonds, the unbonded grains and the Burgers contacts).
+struct T3Result {
+    double end_error = 0.0;       // extrapolated explicit - implicit at the stage end [creep]
+    double worst = 0.0;           // the largest |extrapolated - implicit| from tau_min on [creep]
+    double convergence[2] = {0.0, 0.0};  // (d(S) - d(2S)) / (d(2S) - d(4S)) at the end: 2 for an error ~ 1/S
+};
+
+T3Result t3(bool frictionless) {
+    auto text = [&](const std::string& protocol, int history_every) {
+        std::string t = scenario(protocol, history_every);
+        if (frictionless) {
+            const std::string with = "\nfriction = 0.5\n", without = "\nfriction = 0.0\n";
+            for (std::size_t at; (at = t.find(with)) != std::string::npos;) t.replace(at, with.size(), without);
+        }
+        return t;
+    };
+    const std::string tag = frictionless ? "frictionless_" : "";
     const Specimen sp = test::tiny_rock_specimen();
     // The implicit run at its default tolerances.
-    const StageCurve im = run(scenario("solver = \"implicit\"\n"), sp, "implicit");
+    const StageCurve im = run(text("solver = \"implicit\"\n", 10), sp, tag + "implicit");
     const double tau_min = im.results["shortest_viscous_time_s"].get<double>();
     const double t_wave = im.results["wave_transit_time_s"].get<double>();
-    ASSERT_NEAR(tau_min / kTauMin, 1.0, 0.01);  // the stage is 5 tau_min
-    ASSERT_EQ(im.results["stages"][0]["cracks_formed"].get<int>(), 0);
+    EXPECT_NEAR(tau_min / kTauMin, 1.0, 0.01);  // the stage is 5 tau_min
+    EXPECT_EQ(im.results["stages"][0]["cracks_formed"].get<int>(), 0);
     const double creep = im.strain.back() - im.strain.front();  // the stage's creep (instantaneous state to end)
-    ASSERT_GT(creep, 0.0);
+    EXPECT_GT(creep, 0.0);
 
-    const double separations[3] = {400.0, 800.0, 1600.0};
+    const double separations[3] = {100.0, 200.0, 400.0};
     std::vector<StageCurve> ex;
     for (double s : separations) {
         const double k = tau_min / (s * t_wave);
-        // history_every: ~180 (S = 400) to ~720 (S = 1600) rows in the stage.
-        ex.push_back(run(scenario("time_scale = " + std::to_string(k) + "\nservo_relaxation = 0.05\n", 200), sp,
-                         "explicit_S" + std::to_string(static_cast<int>(s))));
-        ASSERT_EQ(ex.back().results["stages"][0]["cracks_formed"].get<int>(), 0);
+        // history_every S/2: ~180 rows in the stage at every S (spacing <= 30 s).
+        ex.push_back(run(text("time_scale = " + std::to_string(k) + "\nservo_relaxation = 0.05\n", static_cast<int>(s / 2)), sp,
+                         tag + "explicit_S" + std::to_string(static_cast<int>(s))));
+        EXPECT_EQ(ex.back().results["stages"][0]["cracks_formed"].get<int>(), 0);
     }
 
-    // Common samples from t = tau_min on: by then the S = 800 run's load ramp is over (its stress error
+    // Common samples from t = tau_min on: by then the S = 200 run's load ramp is over (its stress error
     // is down to ~1e-3 and falling as the servo's lag behind the creep, which is ~1/S and extrapolated
     // away with the rest).
     const double from = kTauMin;
-    ASSERT_LT(std::abs(ex[1].stress_error[std::lower_bound(ex[1].t.begin(), ex[1].t.end(), from) - ex[1].t.begin()]), 2e-3);
-    double worst = 0.0, worst_at = 0.0, end_error = 0.0;
+    EXPECT_LT(std::abs(ex[1].stress_error[std::lower_bound(ex[1].t.begin(), ex[1].t.end(), from) - ex[1].t.begin()]), 2e-3);
+    T3Result out;
+    double worst_at = 0.0;
     double d_end[3] = {0.0, 0.0, 0.0};
     int samples = 0;
     for (std::size_t j = 0; j < im.t.size(); ++j) {
@@ -123,40 +142,59 @@ TEST(CreepImplicitVsExplicit, CreepCurveEqualsTheExplicitSchemeExtrapolatedToFul
         const double e_im = im.strain[j];
         double d[3];  // explicit - implicit, in units of the stage creep
         for (int s = 0; s < 3; ++s) d[s] = (strain_at(ex[s], x) - e_im) / creep;
-        // The explicit error shrinks with S at every sample (the extrapolation is meaningful).
-        EXPECT_GT(std::abs(d[0]), std::abs(d[1])) << "t = " << x;
-        EXPECT_GT(std::abs(d[1]), std::abs(d[2])) << "t = " << x;
+        // The explicit curves converge at every sample: each doubling of S moves them less than the last
+        // (the extrapolation is meaningful; this holds whatever the implicit curve is).
+        EXPECT_GT(std::abs(d[0] - d[1]), std::abs(d[1] - d[2])) << "t = " << x;
         // Richardson, error ~ 1/S: e(inf) = 2 e(2S) - e(S), on the two finest.
         const double extrapolated = 2.0 * d[2] - d[1];
-        if (std::abs(extrapolated) > worst) {
-            worst = std::abs(extrapolated);
+        if (std::abs(extrapolated) > out.worst) {
+            out.worst = std::abs(extrapolated);
             worst_at = x;
         }
         if (j + 1 == im.t.size()) {
-            end_error = extrapolated;
+            out.end_error = extrapolated;
             for (int s = 0; s < 3; ++s) d_end[s] = d[s];
         }
     }
-    ASSERT_GE(samples, 10);
-    std::printf("[ measured ] T3: tau_min %.4g s, t_wave %.4g s, stage creep %.4g (instantaneous %.4g); "
-                "explicit - implicit at the stage end, S = 400 / 800 / 1600: %+.3f / %+.3f / %+.3f %% of the creep; "
-                "extrapolated: %+.3f %% at the end, worst %.3f %% (t = %.0f s) over %d samples from t = %.0f s\n",
-                tau_min, t_wave, creep, im.strain.front(), 100 * d_end[0], 100 * d_end[1], 100 * d_end[2],
-                100 * end_error, 100 * worst, worst_at, samples, from);
-    // The error is ~1/S: halving the time scale halves it (the ratio of consecutive errors is 2 for a
-    // pure 1/S error; measured 1.70 and 1.66; [1.4, 2.8] also admits a small 1/S^2 part).
-    EXPECT_GT(d_end[0] / d_end[1], 1.4);
-    EXPECT_LT(d_end[0] / d_end[1], 2.8);
-    EXPECT_GT(d_end[1] / d_end[2], 1.4);
-    EXPECT_LT(d_end[1] / d_end[2], 2.8);
+    EXPECT_GE(samples, 10);
+    out.convergence[0] = (d_end[0] - d_end[1]) / (d_end[1] - d_end[2]);
+    std::printf("[ measured ] T3%s: tau_min %.4g s, t_wave %.4g s, stage creep %.4g (instantaneous %.4g); "
+                "explicit - implicit at the stage end, S = 100 / 200 / 400: %+.3f / %+.3f / %+.3f %% of the creep "
+                "(convergence ratio %.2f); extrapolated: %+.3f %% at the end, worst %.3f %% (t = %.0f s) over %d samples "
+                "from t = %.0f s\n",
+                frictionless ? " frictionless" : "", tau_min, t_wave, creep, im.strain.front(), 100 * d_end[0],
+                100 * d_end[1], 100 * d_end[2], out.convergence[0], 100 * out.end_error, 100 * out.worst, worst_at, samples,
+                from);
+    return out;
+}
+
+TEST(CreepImplicitVsExplicit, CreepCurveEqualsTheExplicitSchemeExtrapolatedToFullSeparation) {
+    const T3Result r = t3(false);
+    // The explicit error is ~1/S: each doubling of S halves the change (ratio 2 for a pure 1/S error;
+    // measured 1.47; [1.3, 3] also admits a small 1/S^2 part and the servo's own path).
+    EXPECT_GT(r.convergence[0], 1.3);
+    EXPECT_LT(r.convergence[0], 3.0);
     // Reference section 8, T3: within 1 % of the stage creep at every sample.
-    EXPECT_LT(worst, 0.01);
-    // At the stage end the reference asks 0.2 %; measured -0.29 %. The extrapolated explicit curve
-    // itself depends on the servo's quasi-static load path by more than that: with servo (max velocity
-    // [m/s], relaxation) = (0.5, 0.05) / (0.2, 0.1) / (0.2, 0.05) / (0.1, 0.1) its stage-end value was
-    // -0.29 / -0.35 / -0.56 / +0.35 % of the creep from the implicit one (friction slip along the load
-    // path), so the check is at 0.5 %, the half-width of that spread of the reference.
-    EXPECT_LT(std::abs(end_error), 0.005);
+    EXPECT_LT(r.worst, 0.01);
+    // At the stage end the reference asks 0.2 %; measured +0.27 % (worst +0.70 %). With friction the reference itself
+    // depends on the load path: the explicit curve extrapolated from the servo's quasi-static ramps moved
+    // by -0.56 .. +0.35 % of the creep with the servo's settings, and the implicit one by -0.51 % between
+    // its single-solve load change and a ramp in 64 solves (load_increments; docs/creep-physical-time.md,
+    // "Friction in the solves"). The check is at 0.5 %, the half-width of the reference's spread.
+    EXPECT_LT(std::abs(r.end_error), 0.005);
+}
+
+// Without friction nothing in the problem depends on the load path: the explicit scheme converges as a
+// pure 1/S error and the implicit curve lies on its extrapolation to much better than the frictional
+// case's load-path spread (measured: convergence ratio 2.1, extrapolated -0.017 % at the end, worst
+// 0.11 %; bounds at 5x and 2x). Once a "3 % gap" was reported here; with the solver of today it is not
+// there at any separation tried (100 .. 1600).
+TEST(CreepImplicitVsExplicit, WithoutFrictionTheExplicitSchemeConvergesAsOneOverSOntoTheImplicitCurve) {
+    const T3Result r = t3(true);
+    EXPECT_GT(r.convergence[0], 1.7);
+    EXPECT_LT(r.convergence[0], 2.3);
+    EXPECT_LT(std::abs(r.end_error), 0.001);
+    EXPECT_LT(r.worst, 0.002);
 }
 
 }  // namespace

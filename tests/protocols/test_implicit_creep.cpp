@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "analytic/bbm.hpp"
+#include "engine/fire.hpp"
 #include "engine/world.hpp"
 #include "protocols/implicit_creep.hpp"
 
@@ -147,6 +148,80 @@ TEST(ImplicitCreep, TimeScaleInvarianceAndTheExplicitSchemeThatLacksIt) {
     for (std::size_t k = 0; k < e1.size(); ++k) worst = std::max(worst, std::abs(e1[k] - e2[k]) / (kForce / kK3));
     std::printf("[ measured ] explicit scheme, lambda = 1e-2 vs 1: curve difference %.3g\n", worst);
     EXPECT_GT(worst, 1e-5);
+}
+
+// Friction in the equilibrium solve is a return mapping from the committed state (World::set_trial_step):
+// the solve's answer is a function of the load and the committed state, not of the path the solver takes
+// to it. A disk on two fixed disks (contact normals 60 deg from the horizontal, kn = ks, friction 0.6:
+// loading straight down asks fs/fn = ks cos 60 / (kn sin 60) = 0.577 < 0.6, so no slip) is settled under
+// its weight; the weight is then doubled and the new equilibrium solved twice, from rest (path A) and
+// from a first guess that turns the disk by 20x the rotation its contacts take elastically before they
+// slip (path B, a detour through slip). The two answers must agree to the solve's tolerance. With the incremental law (the trial step
+// not opened: fire_relax alone) the detour's slip stays in the answer, which the last check shows.
+TEST(ImplicitCreep, FrictionInTheSolveIsAFunctionOfTheEndStateNotOfTheSolversPath) {
+    constexpr double r = 1e-3, kn = 1e6, mu = 0.6;
+    World world{WorldSettings{}};
+    LinearModel::Params linear;
+    linear.normal_stiffness = kn;
+    linear.shear_stiffness = kn;
+    linear.friction = mu;
+    world.set_default_models(linear, linear);
+    world.add_particle(-r, 0.0, r, kRho);
+    world.add_particle(r, 0.0, r, kRho);
+    world.add_particle(0.0, std::sqrt(3.0) * r, r, kRho);  // touching both
+    auto& p = world.particles();
+    for (std::uint32_t i : {0u, 1u}) p.inv_mass[i] = p.inv_inertia[i] = 0.0;
+    const double weight = 1.0;  // [N]
+    world.set_gravity({0.0, -weight * p.inv_mass[2]});
+    world.timestep();
+    FireSettings fs;
+    fs.tolerance = 1e-10;
+    ASSERT_TRUE(creep_step(world, 0.0, fs, std::nullopt).converged);  // the committed state
+    world.set_gravity({0.0, -2.0 * weight * p.inv_mass[2]});
+    // A contact slips when its shear force passes mu fn, fn ~ the weight: after a shear displacement of
+    // at most mu weight/ks, i.e. a turn of the top disk by mu weight/(ks r). The detour turns it 20 x that.
+    FireStart detour;
+    detour.dx = detour.dy = detour.dtheta = std::vector<double>(3, 0.0);
+    detour.dtheta[2] = 20.0 * mu * weight / kn / r;
+    struct End {
+        double x, y, theta, fs_left, fs_right;
+    };
+    auto solve = [&](const FireStart* start, bool trial) {
+        World w = world;
+        const FireResult res = trial ? creep_step(w, 0.0, fs, std::nullopt, start) : fire_relax(w, fs, std::nullopt, start);
+        EXPECT_TRUE(res.converged);
+        const auto& t = w.ball_table<LinearModel>();
+        EXPECT_EQ(t.size(), 3u);  // the pair of fixed disks touches too; the two contacts of the top disk:
+        double f[2] = {0.0, 0.0};
+        int n = 0;
+        for (std::size_t k = 0; k < t.size(); ++k)
+            if (t.pair[k].j == 2) f[n++] = t.state[k].fs;
+        EXPECT_EQ(n, 2);
+        return End{w.particles().x[2], w.particles().y[2], w.particles().theta[2], f[0], f[1]};
+    };
+    const double y_committed = world.particles().y[2];
+    const End a = solve(nullptr, true), b = solve(&detour, true);
+    // What may differ: (1) the solve stops at an unbalanced-force ratio of 1e-10, ~1e-10 of the elastic
+    // displacement u_el = weight/kn; (2) the contact kinematics are incremental: a turn d(theta) moves
+    // the contact point by d(theta) times the arm r - overlap/2, and the arm changes along the path with
+    // the overlap (by less than the disk's drop |dy|), so a contact's shear increments over the detour
+    // sum to the end state's within detour x |dy| (a geometric term of the engine's kinematics, as in
+    // PFC); the disk's turn and drop together take up both contacts' errors: bound 2 detour |dy|.
+    const double u_el = weight / kn;
+    const double bound = 1e-7 * u_el + 2.0 * detour.dtheta[2] * std::abs(a.y - y_committed);
+    EXPECT_NEAR(b.x, a.x, bound);
+    EXPECT_NEAR(b.y, a.y, bound);
+    EXPECT_NEAR(b.theta * r, a.theta * r, bound);
+    EXPECT_NEAR(b.fs_left, a.fs_left, kn * bound);  // fs = ks x the shear displacement
+    EXPECT_NEAR(b.fs_right, a.fs_right, kn * bound);
+    // The incremental law (no trial step) on the same detour ends somewhere else: the slip of the
+    // detour is locked into the contacts' shear forces and the disk's rotation.
+    const End ia = solve(nullptr, false), ib = solve(&detour, false);
+    EXPECT_NEAR(ia.theta * r, a.theta * r, 1e-7 * u_el);  // from rest both laws agree here (no slip)
+    EXPECT_GT(std::abs(ib.theta - ia.theta) * r, 100.0 * bound);
+    std::printf("[ measured ] friction in the solve: the detour through slip moves the answer by %.3g of the elastic "
+                "displacement with the return mapping (bound %.3g), %.3g with the incremental law\n",
+                std::abs(b.theta - a.theta) * r / u_el, bound / u_el, std::abs(ib.theta - ia.theta) * r / u_el);
 }
 
 }  // namespace

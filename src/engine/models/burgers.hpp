@@ -282,9 +282,11 @@ inline ContactForce BurgersModel::update(State& s, const ContactKinematics& k, d
         s.normal_gap = 0.0;
         s.fn = s.normal.force;
         s.fs = 0.0;
-        if (s.step.on) {
-            // First touch inside an implicit creep step: elastic (dashpots locked) for the rest of the
-            // solve, so that the pseudo-cycles never advance a dashpot.
+        if (s.step.on || k.trial != TrialStep::None) {
+            // First touch inside an implicit creep step (also of a contact the search made during the
+            // solve): elastic (dashpots locked) for the rest of the solve, so that the pseudo-cycles
+            // never advance a dashpot.
+            s.step.on = true;
             s.step.normal_start = s.normal;
             s.step.shear_start = {};
             s.step.normal_gain_f = s.normal_constants.maxwell_stiffness;

@@ -73,12 +73,21 @@ concept LocatesBondFailure = HasBondState<M> && requires(typename M::State& s, c
     { M::force_break(s) } -> std::same_as<void>;
 };
 
+/// Trial steps of the physical-time solver (World::set_trial_step): a law with a path-dependent part
+/// (friction, a dashpot) keeps the state committed when the step began and evaluates every
+/// pseudo-cycle of the equilibrium solve from it and the total increment (a return mapping); the end
+/// commits the converged trial and books its dissipation. A model without this hook must be
+/// path-independent over a solve (an elastic law).
+template <class M>
+concept TrialStepModel = requires(typename M::State& s, double h) {
+    { M::begin_creep_step(s, h) } -> std::same_as<void>;   // h: the creep step [s], 0 with the clock frozen
+    { M::end_creep_step(s) } -> std::same_as<void>;
+};
+
 /// Creep steps of the physical-time solver: the state advances exactly over a step h while the
 /// equilibrium solve runs, then commits (engine/models/burgers_creep_step.hpp).
 template <class M>
-concept CreepStepModel = requires(typename M::State& s, const typename M::State& cs, double h) {
-    { M::begin_creep_step(s, h) } -> std::same_as<void>;
-    { M::end_creep_step(s) } -> std::same_as<void>;
+concept CreepStepModel = TrialStepModel<M> && requires(const typename M::State& cs) {
     { M::shortest_viscous_time(cs) } -> std::convertible_to<double>;   // [s]
     { M::viscous_displacement(cs) } -> std::convertible_to<double>;    // the normal dashpots' [m]
     { M::creeps(cs) } -> std::same_as<bool>;                           // carries viscous flow now

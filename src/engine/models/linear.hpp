@@ -6,10 +6,15 @@
 // Normal:  Fn_l = kn * overlap (absolute form, so it is conservative)          [PFC linear, Fn^l]
 //          Fn_d = cn * (-vn), cn = 2 beta sqrt(m* kn)                           [PFC dp_nratio, full mode]
 // Shear:   Fs  <- Fs - ks * dus, then |Fs| <= mu * Fn_l                          [incremental, Coulomb]
+//          in a creep step or load solve of the physical-time solver (k.trial == ReturnMapping):
+//          Fs = clamp(Fs_0 - ks * sum(dus), +-mu Fn_l), Fs_0 the force committed when the step began
+//          (docs/theory/physical-time-creep.md §6, Pitfall 7): the slip of a step is a function of its
+//          end state, not of the solver's path to it.
 // The contact carries force only while overlap > 0; when it opens the shear force is reset.
 // With the dashpot in "full" mode (PFC dp_mode 0) the total normal force may be tensile during
 // rebound; this is what makes the restitution coefficient exactly e = exp(-beta pi / sqrt(1 - beta^2)).
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 
@@ -45,6 +50,9 @@ struct LinearModel {
         double fs = 0.0;              ///< shear force on body 2 along +t [N]
         double slip_energy = 0.0;     ///< cumulative frictional dissipation [J]
         double dashpot_energy = 0.0;  ///< cumulative viscous dissipation [J]
+        double fs_start = 0.0;        ///< trial step: fs committed when it began [N]
+        double dus_step = 0.0;        ///< trial step: shear increment since it began (or since first touch) [m]
+        bool closed_at_start = false; ///< trial step: touching when it began (keeps its history through openings)
     };
 
     /// Reads the parameters from a scenario table (docs/scenario.md, "linear").
@@ -62,6 +70,16 @@ struct LinearModel {
             StateField<State>{"dashpot_energy", "J", [](const State& s) { return s.dashpot_energy; }},
         }};
     }
+
+    // Trial-step hook of the physical-time solver (contact_model.hpp, TrialStepModel).
+    /// The committed shear force is where the step's return mapping starts.
+    static void begin_creep_step(State& s, double /*h*/) {
+        s.fs_start = s.fs;
+        s.dus_step = 0.0;
+        s.closed_at_start = s.fn > 0.0;
+    }
+    /// The converged trial is the committed state; its slip is booked at the mean shear force.
+    static void end_creep_step(State& s);
 
     static bool persists(const State&) { return false; }  ///< never kept beyond the search range
     static double translational_stiffness(const State& s) { return s.kn + s.ks; }
@@ -88,12 +106,23 @@ inline ContactForce LinearModel::update(State& s, const ContactKinematics& k, do
     if (k.overlap <= 0.0) {  // open: no force, shear history forgotten (PFC linear, inactive contact)
         s.fn = 0.0;
         s.fs = 0.0;
+        // In a trial step a contact that touched when the step began keeps its committed history through
+        // an opening on the solver's path (open at the step's end, it commits fs = 0); one that did not
+        // starts its shear displacement at its first touch, as the incremental law does.
+        s.dus_step = k.trial == TrialStep::ReturnMapping && s.closed_at_start ? s.dus_step + k.dus : 0.0;
         return {};
     }
     const double fn_spring = s.kn * k.overlap;
     const double fn_dashpot = -s.cn * k.vn;
     s.dashpot_energy += fn_dashpot * (-k.vn) * dt;
 
+    if (k.trial == TrialStep::ReturnMapping) {  // from the committed force; the slip is booked at the end
+        s.dus_step += k.dus;
+        const double limit = s.mu * fn_spring;
+        s.fs = std::clamp(s.fs_start - s.ks * s.dus_step, -limit, limit);
+        s.fn = fn_spring + fn_dashpot;
+        return {s.fn, s.fs, 0.0};
+    }
     const double fs_old = s.fs;
     double fs = fs_old - s.ks * k.dus;
     const double limit = s.mu * fn_spring;
@@ -110,6 +139,20 @@ inline ContactForce LinearModel::update(State& s, const ContactKinematics& k, do
     s.fs = fs;
     s.fn = fn_spring + fn_dashpot;
     return {s.fn, fs, 0.0};
+}
+
+inline void LinearModel::end_creep_step(State& s) {
+    // Slip = total increment minus the elastic part (fs = fs_start - ks du_elastic); dissipated at the
+    // mean shear force, as in update(). Open at the end: nothing booked (as update() on opening).
+    if (s.fn == 0.0 && s.fs == 0.0) {
+        s.fs_start = s.dus_step = 0.0;
+        return;
+    }
+    const double slip = s.dus_step - (s.ks > 0.0 ? (s.fs_start - s.fs) / s.ks : 0.0);
+    const double work = 0.5 * (s.fs_start + s.fs) * slip;
+    s.slip_energy += work < 0.0 ? -work : work;
+    s.fs_start = s.fs;
+    s.dus_step = 0.0;
 }
 
 }  // namespace creepdem

@@ -120,6 +120,12 @@ struct ParallelBondModel {
 
     static ContactForce update(State& s, const ContactKinematics& k, double dt);
 
+    // Trial-step hook of the physical-time solver (contact_model.hpp, TrialStepModel): the linear
+    /// part's friction is a return mapping over the step; the bond is elastic (its increments add up
+    /// to the total one whatever the path) and breaks only where the solver locates it.
+    static void begin_creep_step(State& s, double h) { LinearModel::begin_creep_step(s.linear, h); }
+    static void end_creep_step(State& s) { LinearModel::end_creep_step(s.linear); }
+
     static bool persists(const State& s) { return s.bonded; }  ///< bonds are kept beyond the search range
     static double translational_stiffness(const State& s) {
         return LinearModel::translational_stiffness(s.linear) + (s.bonded ? s.kn_area + s.ks_area : 0.0);

@@ -28,6 +28,10 @@
 //     g <= 0: F_n = F_s = 0 (open joint; shear history forgotten)
 //     |F_s*| > mu F_n: F_s = mu F_n F_s*/|F_s*|, and the slip u_slip = (|F_s*| - mu F_n)/(ks_bar A)
 //     dilates the joint: g += u_slip tan(psi), F_n = kn_bar A g   (PFC: F_n += kn_bar A u_slip tan psi)
+//   in a creep step or load solve of the physical-time solver (k.trial == ReturnMapping) the unbonded rules are a return
+//     mapping from the committed joint: F_s* = F_s,0 - ks_bar A sum(dU_s), and the slip and dilation
+//     are those of the whole step (docs/theory/physical-time-creep.md §6, Pitfall 7); a bond that
+//     breaks inside the solve starts the mapping at its break.
 // The force on body 2 is F_n n_j + F_s t_j, returned in the engine's centre-line frame
 // (fn = F . n, fs = F . t); the joint gives no moment (PFC: M_c = 0). The shear part along t still
 // turns the grains through the arm to the contact point, as for every contact (world_step.inl).
@@ -88,6 +92,10 @@ struct SmoothJointModel {
         double centre_gap = 0.0;        ///< surface gap along the centre line at the last update [m]
         double slip_energy = 0.0;       ///< frictional dissipation [J]
         BondFailure failure;            ///< fracture energy and the break not yet logged
+        double fs_start = 0.0;          ///< trial step: joint_fs committed when it began [N]
+        double dus_step = 0.0;          ///< trial step: dU_s since it began [m]
+        double slip_step = 0.0;         ///< trial step: slip of the current trial (>= 0) [m]
+        bool closed_at_start = false;   ///< trial step: closed when it began (keeps its history through openings)
         bool oriented = false;          ///< n_j turned towards body 2 (first update done)
         bool bonded = false;
     };
@@ -156,6 +164,16 @@ struct SmoothJointModel {
     /// is capped at mu F_n), and the strain energy that goes is booked as fracture energy. fn and fs (the
     /// centre-line frame) follow at the next update.
     static void force_break(State& s);
+
+    // Trial-step hook of the physical-time solver (contact_model.hpp, TrialStepModel).
+    /// The committed joint is where the step's return mapping starts.
+    static void begin_creep_step(State& s, double /*h*/) {
+        s.fs_start = s.joint_fs;
+        s.dus_step = s.slip_step = 0.0;
+        s.closed_at_start = s.overlap > 0.0;
+    }
+    /// The converged trial is the committed joint; its slip is booked as in update().
+    static void end_creep_step(State& s);
 };
 
 /// Returns what is wrong with a parameter set, or an empty string if it is valid.
@@ -196,9 +214,33 @@ inline ContactForce SmoothJointModel::update(State& s, const ContactKinematics& 
             s.bonded = false;
             s.failure.record(check);
             s.failure.fracture_energy += fn * fn / (2.0 * s.kn_area) + fs * fs / (2.0 * s.ks_area);  // minus what stays, below
+            s.fs_start = fs_old;  // a trial's return mapping starts at the break (this cycle's dU_s follows)
+            s.dus_step = s.slip_step = 0.0;
         }
     }
-    if (!s.bonded) {
+    if (!s.bonded && k.trial == TrialStep::ReturnMapping) {
+        s.dus_step += dus_j;
+        const double g = s.overlap - s.slip_step * s.tan_dilation;  // without this trial's dilation
+        if (g <= 0.0) {  // open joint: no tension. Closed when the step began, it keeps the committed
+            s.overlap = g;  // history (open at the end, it commits 0); else its shear starts at closing.
+            fn = fs = 0.0;
+            s.slip_step = 0.0;
+            if (!s.closed_at_start) s.dus_step = 0.0;
+        } else {
+            fn = s.kn_area * g;
+            fs = s.fs_start - s.ks_area * s.dus_step;
+            const double limit = s.mu * fn;
+            const double mag = fs < 0.0 ? -fs : fs;
+            s.slip_step = 0.0;
+            if (mag > limit) {
+                s.slip_step = (mag - limit) / s.ks_area;
+                fs = fs > 0.0 ? limit : -limit;
+            }
+            s.overlap = g + s.slip_step * s.tan_dilation;
+            fn = s.kn_area * s.overlap;
+        }
+        if (broke_now) s.failure.fracture_energy -= fn * fn / (2.0 * s.kn_area) + fs * fs / (2.0 * s.ks_area);
+    } else if (!s.bonded) {
         if (s.overlap <= 0.0) {  // open joint: no tension, shear history forgotten
             fn = 0.0;
             fs = 0.0;
@@ -229,6 +271,17 @@ inline ContactForce SmoothJointModel::update(State& s, const ContactKinematics& 
     s.fn = fx * k.nx + fy * k.ny;
     s.fs = -fx * k.ny + fy * k.nx;
     return {s.fn, s.fs, 0.0};
+}
+
+inline void SmoothJointModel::end_creep_step(State& s) {
+    if (!s.bonded && s.slip_step > 0.0) {
+        // As update(): mean shear force times the slip, minus the energy the dilation stores.
+        const double fn_base = s.joint_fn - s.kn_area * s.slip_step * s.tan_dilation;
+        const double work = 0.5 * ((s.fs_start < 0.0 ? -s.fs_start : s.fs_start) + (s.joint_fs < 0.0 ? -s.joint_fs : s.joint_fs)) * s.slip_step;
+        s.slip_energy += work - (s.joint_fn * s.joint_fn - fn_base * fn_base) / (2.0 * s.kn_area);
+    }
+    s.fs_start = s.joint_fs;
+    s.dus_step = s.slip_step = 0.0;
 }
 
 }  // namespace creepdem

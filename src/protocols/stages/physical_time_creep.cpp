@@ -74,7 +74,9 @@ std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(PhysicalTim
     const std::size_t first = world_.cracks().size();
     for (;;) {
         const std::size_t before = world_.cracks().size();
-        const FireResult r = creep_step(world_, 0.0, fs_, platen);
+        // A cascade is the dynamic event between two committed states: its path (real masses) decides
+        // which bonds break, and friction follows it cycle by cycle; the dashpots stay locked.
+        const FireResult r = creep_step(world_, 0.0, fs_, platen, nullptr, TrialStep::Cascade);
         used += r.cycles;
         total_cycles_ += r.cycles;
         st.cascade_cycles += r.cycles;
@@ -115,7 +117,10 @@ FirePlaten PhysicalTimeCreep::platen_at(const PhysicalTimeHoldResult& st, double
 // the break in thousands of solves: issue of a ramp that "stalled" at 4.008 of 6 MPa).
 std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
     std::uint64_t cycles_used = 0;
-    double done = 0.0, trial = 1.0;
+    // The next mark of the ramp's load_increments equal pieces after `done`.
+    const double pieces = static_cast<double>(s_.load_increments);
+    auto next_mark = [&](double from) { return std::min(1.0, (std::floor(from * pieces * (1.0 + 1e-12)) + 1.0) / pieces); };
+    double done = 0.0, trial = next_mark(0.0);
     bool elastic = true;
     double above = 2.0;  // > 1: no break bracketed
     std::vector<BondRatio> ratios_above;
@@ -169,7 +174,7 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
                                         st.load_location_solves, world_.crack_counts().total(), total_cycles_));
         if (e.first_crossing > d) {  // no located bond reached its strength
             done = fraction;
-            trial = 1.0;
+            trial = next_mark(done);
             if (world_.cracks().size() > cracks_before) {  // a bond of a model not located in time broke in the solve
                 elastic = false;
                 forget_bracket();
@@ -196,7 +201,7 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
         break_bonds_due(world_, before, after, d, kLoadEventTolerance);
         forget_bracket();
         done = fraction;
-        trial = 1.0;
+        trial = next_mark(done);
         ++st.load_events;
         if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
     }
