@@ -9,6 +9,7 @@
 #include "calibrate/ucs_calibration.hpp"
 #include "commands.hpp"
 #include "lab_options.hpp"
+#include "number_checks.hpp"
 
 namespace creepdem::cli {
 
@@ -29,7 +30,7 @@ void register_calibrate(CLI::App& app, Action& action) {
     cmd->add_option("--target-ucs", o->targets.ucs, "target uniaxial compressive strength [Pa]")->required();
     cmd->add_option("--tolerance", o->targets.tolerance, "relative tolerance for both targets (default 0.02)");
     cmd->add_option("--max-runs", o->targets.max_runs, "UCS runs at most, the first included (default 8)");
-    cmd->add_option("--threads", o->threads, "OpenMP threads per run (default 1)")->check(CLI::PositiveNumber);
+    cmd->add_option("--threads", o->threads, "OpenMP threads per run (default 1)")->check(whole_number(1));
     cmd->add_option("--out", o->out, "output directory")->required();
     cmd->callback([o, &action] { action = [o] { return calibrate::run_ucs_calibration(*o); }; });
 
@@ -56,8 +57,8 @@ void register_calibrate(CLI::App& app, Action& action) {
                       "run at the same time as the first)")
         ->check(CLI::IsMember({"analytic", "runs"}));
     creep->add_option("--jobs", c->targets.jobs, "runs at the same time, one thread each (default 2)")
-        ->check(CLI::PositiveNumber);
-    creep->add_option("--threads", c->threads, "OpenMP threads per run (default 1)")->check(CLI::PositiveNumber);
+        ->check(whole_number(1));
+    creep->add_option("--threads", c->threads, "OpenMP threads per run (default 1)")->check(whole_number(1));
     creep->add_option("--out", c->out, "output directory")->required();
     auto lab_file = std::make_shared<std::string>();
     auto lab_read = std::make_shared<LabReadOptions>();

@@ -11,6 +11,7 @@
 #include "analysis/reanalyse_run.hpp"
 #include "commands.hpp"
 #include "core/error.hpp"
+#include "number_checks.hpp"
 
 namespace creepdem::cli {
 
@@ -31,12 +32,12 @@ void register_crack_pattern(CLI::App& app, Action& action) {
     cmd->add_option("--out", opt->out, "output directory (default: RUN/crack_pattern)");
     opt->link_option = cmd->add_option("--link-distance", opt->link,
                                        "cracks this close are one cluster [m] (default: the run's; 4 x the largest grain radius)")
-                           ->check(CLI::PositiveNumber);
+                           ->check(positive_number());
     opt->tip_option = cmd->add_option("--tip-radius", opt->tip,
                                       "a crack this close to a flaw tip starts a wing [m] (default: the link distance)")
-                          ->check(CLI::PositiveNumber);
+                          ->check(positive_number());
     opt->reach_option = cmd->add_option("--reach", opt->reach, "furthest wing crack from its tip [m] (default: the flaw length)")
-                            ->check(CLI::PositiveNumber);
+                            ->check(positive_number());
     cmd->callback([&action, opt] {
         action = [opt] {
             analysis::ReanalysisOptions o;

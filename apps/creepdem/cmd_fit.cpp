@@ -11,6 +11,7 @@
 #include "lab/creep_fit.hpp"
 #include "lab/fit_report.hpp"
 #include "lab_options.hpp"
+#include "number_checks.hpp"
 
 namespace creepdem::cli {
 
@@ -30,6 +31,16 @@ int run_fit(const FitCliOptions& o) {
     lab::FitOptions options;
     options.model = o.model == "bbm" ? lab::ModelKind::Bbm : lab::ModelKind::Burgers;
     options.stage = o.stage;
+    std::size_t rows = 0;
+    for (const lab::LabStage& st : staged.stages) rows += st.rows();
+    if (rows > options.max_solve_rows) {  // a large file: say what the solver does while it works
+        std::fprintf(stderr, "creepdem fit: %zu rows; the solver works on an even subsample of %zu\n", rows,
+                     options.max_solve_rows);
+        options.on_start = [&](std::size_t done, std::size_t of, std::size_t evaluations) {
+            std::fprintf(stderr, "creepdem fit: start %zu of %zu done (%zu evaluations%s)\n", done, of, evaluations,
+                         evaluations >= options.max_evaluations ? ", the limit: a poorly determined parameter" : "");
+        };
+    }
     const lab::FitResult fit = lab::fit_creep_model(staged, options);
     std::fputs(lab::fit_table(staged, fit).c_str(), stdout);
     if (!o.out.empty()) {
@@ -54,7 +65,7 @@ void register_fit(CLI::App& app, Action& action) {
         ->check(CLI::ExistingFile);
     auto* stage = cmd->add_option("--stage", o->stage, "fit only stage N (1-based; earlier stages still enter the "
                                                        "stress history)")
-                      ->check(CLI::PositiveNumber);
+                      ->check(whole_number(1));
     cmd->add_flag("--all", o->all, "fit all stages at once (the default)")->excludes(stage);
     cmd->add_option("--out", o->out, "directory for fit.json and fit.png (created if missing)");
     add_lab_read_options(cmd, o->read);

@@ -10,6 +10,7 @@
 #include "core/interrupt.hpp"
 #include "run/resume.hpp"
 #include "run/run_scenario.hpp"
+#include "number_checks.hpp"
 
 namespace creepdem::cli {
 
@@ -24,11 +25,11 @@ struct RunningOptions {
 
 void add_running_options(CLI::App* cmd, RunningOptions& o) {
     cmd->add_option("--threads", o.threads, "OpenMP threads (default: [simulation].threads, 0 = all cores)")
-        ->check(CLI::Range(1, 1024));
+        ->check(whole_number(1, 1024));
     cmd->add_flag("--quiet", o.quiet, "No progress output");
     cmd->add_option("--checkpoint-every", o.checkpoint_every,
                     "Seconds of wall clock between checkpoints (default: [output].checkpoint_every, 600; 0 = only when interrupted)")
-        ->check(CLI::Range(0.0, 1e9));
+        ->check(number_in(0.0, 1e9, "a number of seconds in [0, 1e9]"));
 }
 
 void apply(const RunningOptions& o, RunOverrides& ov) {
@@ -58,7 +59,7 @@ void register_run(CLI::App& app, Action& action) {
                     "checked like the file; repeatable")
         ->allow_extra_args(false);
     cmd->add_option("--max-steps", opt->max_steps, "Stop after at most this many steps (quick looks, tests)")
-        ->check(CLI::PositiveNumber);
+        ->check(whole_number(1));
     cmd->add_flag("--no-pictures", opt->no_pictures, "Skip the PNG specimen pictures (faster; plots are still drawn)");
     cmd->add_flag("--strict", opt->strict,
                   "Input warnings (values out of scale for rock: a unit slip?) are errors, suspect results exit 1");

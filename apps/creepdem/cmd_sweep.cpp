@@ -7,6 +7,7 @@
 #include "core/interrupt.hpp"
 #include "sweep/sweep_definition.hpp"
 #include "sweep/sweep_runner.hpp"
+#include "number_checks.hpp"
 
 namespace creepdem::cli {
 
@@ -21,8 +22,8 @@ void register_sweep(CLI::App& app, Action& action) {
     cmd->add_option("sweep", opt->sweep, "Sweep file (.toml)")->required();
     cmd->add_option("--out", opt->out, "Output folder (default: out/<sweep file name>)");
     cmd->add_option("--jobs", opt->jobs, "Points run at once on this machine (ignored under mpirun: one per rank)")
-        ->check(CLI::Range(1, 1024));
-    cmd->add_option("--threads", opt->threads, "OpenMP threads of each point's run (default 1)")->check(CLI::Range(1, 1024));
+        ->check(whole_number(1, 1024));
+    cmd->add_option("--threads", opt->threads, "OpenMP threads of each point's run (default 1)")->check(whole_number(1, 1024));
     cmd->add_flag("--quiet", opt->quiet, "No line per point");
     cmd->callback([&action, opt] {
         action = [opt] {

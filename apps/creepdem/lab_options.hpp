@@ -8,6 +8,7 @@
 
 #include "lab/lab_curve.hpp"
 #include "lab/load_stages.hpp"
+#include "number_checks.hpp"
 
 namespace creepdem::cli {
 
@@ -28,7 +29,8 @@ inline void add_lab_read_options(CLI::App* cmd, LabReadOptions& o) {
                     "a new stage starts where the stress leaves the running mean of the current one by more than this "
                     "fraction of the largest |stress| in the file (default 0.05)");
     cmd->add_option("--stage-min-rows", o.stages.min_rows,
-                    "runs of fewer rows at one stress level are load ramps, not stages (default 3)");
+                    "runs of fewer rows at one stress level are load ramps, not stages (default 3)")
+        ->check(whole_number(1));
 }
 
 inline lab::StagedCurve read_staged_lab_curve(const std::string& path, const LabReadOptions& o) {

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
+#include "number_checks.hpp"
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     cli::register_calibrate(app, action);
     cli::register_compose(app, action);
     cli::register_crack_pattern(app, action);
+    cli::check_every_number(app);  // "--x: expected a whole number >= 0, got -3" instead of a wrapped value
 
     // An unknown command is named, with the nearest one (CLI11 would say only "A subcommand is required").
     std::vector<std::string> names;

@@ -66,10 +66,13 @@ std::span<const double> CsvTable::column(std::string_view name) const {
     if (it == names.end()) {
         throw InputError(fmt::format("{}: no column '{}'; the header has: {}", source, name, excerpt(fmt::format("{}", fmt::join(names, ", ")), 200)));
     }
-    return columns[static_cast<std::size_t>(it - names.begin())];
+    const auto c = static_cast<std::size_t>(it - names.begin());
+    if (!numeric[c]) throw InputError(fmt::format("{}: column '{}' was not read as numbers", source, excerpt(name)));
+    return columns[c];
 }
 
-CsvTable parse_csv(std::string_view text, std::string_view source, std::span<const std::string> required_columns) {
+CsvTable parse_csv(std::string_view text, std::string_view source, std::span<const std::string> required_columns,
+                   const CsvColumnFilter& numeric) {
     if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // UTF-8 BOM from spreadsheet exports
 
     CsvTable table;
@@ -102,6 +105,7 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::span<con
                 table.names.emplace_back(name);
             }
             table.columns.resize(table.names.size());
+            for (const auto& name : table.names) table.numeric.push_back(!numeric || numeric(name) ? 1 : 0);
             continue;
         }
 
@@ -111,6 +115,7 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::span<con
                                          excerpt(fmt::format("{}", fmt::join(table.names, ", ")), 200), fields.size()));
         }
         for (std::size_t c = 0; c < fields.size(); ++c) {
+            if (!table.numeric[c]) continue;
             const auto number = parse_number(fields[c]);
             if (number.error != std::errc{}) {
                 throw InputError(fmt::format("{}:{}: column '{}': expected a number, got {}", source, line_number,
@@ -136,8 +141,9 @@ CsvTable parse_csv(std::string_view text, std::string_view source, std::span<con
     return table;
 }
 
-CsvTable read_csv(const std::filesystem::path& path, std::span<const std::string> required_columns) {
-    return parse_csv(read_text_file(path), path.string(), required_columns);
+CsvTable read_csv(const std::filesystem::path& path, std::span<const std::string> required_columns,
+                  const CsvColumnFilter& numeric) {
+    return parse_csv(read_text_file(path), path.string(), required_columns, numeric);
 }
 
 }  // namespace creepdem

@@ -206,7 +206,31 @@ FitResult fit_creep_model(const StagedCurve& staged, const FitOptions& options) 
     if (!(scale > 0.0)) throw InputError(fmt::format("{}: the strain is zero on every fitted row", c.source));
 
     const std::vector<StressStep> steps = stress_steps(staged);
-    Residuals functor(options.model, steps, times, data, scale);
+    // The solver's rows: every fitted row, or an even subsample of each stage (header).
+    std::vector<double> solve_times, solve_data;
+    if (result.rows.size() <= options.max_solve_rows) {
+        solve_times = times;
+        solve_data = data;
+    } else {
+        const double keep = static_cast<double>(options.max_solve_rows) / static_cast<double>(result.rows.size());
+        std::size_t at = 0;  // index into times/data, stage by stage in the same order as above
+        for (const LabStage& st : staged.stages) {
+            if (options.stage != 0 && st.number != options.stage) continue;
+            const std::size_t n_stage = st.rows();
+            const auto k = std::max<std::size_t>(2, static_cast<std::size_t>(std::llround(keep * static_cast<double>(n_stage))));
+            const std::size_t take = std::min(k, n_stage);
+            for (std::size_t i = 0; i < take; ++i) {
+                // Evenly spaced indices from the stage's first row to its last.
+                const std::size_t r = take == 1 ? 0 : (i * (n_stage - 1) + (take - 1) / 2) / (take - 1);
+                solve_times.push_back(times[at + r]);
+                solve_data.push_back(data[at + r]);
+            }
+            at += n_stage;
+        }
+    }
+    result.solved_rows = solve_times.size();
+    Residuals functor(options.model, steps, solve_times, solve_data, scale);
+    const auto n_solve = static_cast<Eigen::Index>(solve_times.size());
 
     double best_cost = std::numeric_limits<double>::infinity();
     VectorXd best_x;
@@ -220,10 +244,11 @@ FitResult fit_creep_model(const StagedCurve& staged, const FitOptions& options) 
         lm.setGtol(0.0);
         lm.setMaxfev(static_cast<Eigen::Index>(options.max_evaluations));
         const auto status = lm.minimize(x);
-        VectorXd f(n);
+        VectorXd f(n_solve);
         functor(x, f);
         const double cost = f.squaredNorm();
         costs.push_back(cost);
+        if (options.on_start) options.on_start(costs.size(), starts.size(), static_cast<std::size_t>(lm.nfev()));
         if (cost < best_cost) {
             best_cost = cost;
             best_x = x;
@@ -237,13 +262,17 @@ FitResult fit_creep_model(const StagedCurve& staged, const FitOptions& options) 
     }
 
     result.values = best_x.array().exp();
-    // Uncertainty from the Jacobian at the optimum (header comment).
+    // Uncertainty from the Jacobian at the optimum (header comment): the Jacobian of the rows the
+    // estimate was made from, the noise s from every fitted row.
+    const Residuals all_rows(options.model, steps, times, data, scale);
+    VectorXd f_all(n);
+    all_rows(best_x, f_all);
     MatrixXd jac;
     functor.df(best_x, jac);
     const Eigen::JacobiSVD<MatrixXd> svd(jac, Eigen::ComputeThinV);
     const VectorXd sv = svd.singularValues();
     result.identifiable = sv.minCoeff() > kRankTolerance * sv.maxCoeff();
-    const double s2 = best_cost / static_cast<double>(n - p);
+    const double s2 = f_all.squaredNorm() / static_cast<double>(n - p);
     result.residual_sigma = std::sqrt(s2) * scale;
     MatrixXd cov = MatrixXd::Zero(p, p);
     for (Eigen::Index k = 0; k < p; ++k) {

@@ -11,8 +11,15 @@
 // - Uncertainty: Cov(x) = s^2 (J^T J)^-1 with s^2 = RSS/(N - p) (J from an SVD, so a rank-deficient
 //   J shows up as an infinite error instead of garbage), mapped to the parameters by the delta method,
 //   SE(p) = p SE(ln p).
+// - Large files: above FitOptions::max_solve_rows fitted rows the solver works on an even subsample of
+//   each stage (its first and last rows kept, each stage in proportion to its rows). Least squares on an
+//   even subsample estimates the same parameters as on every row, with a variance that is negligible
+//   next to the model's misfit at thousands of rows. The errors and the residual sigma s are computed on
+//   every row at the optimum; the standard errors are those of the estimate actually made, s^2 (J^T J)^-1
+//   with J of the subsample. 1e6 rows fit in seconds, not minutes.
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -33,6 +40,9 @@ struct FitOptions {
     ModelKind model = ModelKind::Burgers;
     int stage = 0;                ///< fit only this stage (1-based); 0 = all stages at once
     std::size_t max_evaluations = 2000;  ///< per start (residual evaluations, Jacobians not counted)
+    std::size_t max_solve_rows = 5000;   ///< the solver's subsample above this many fitted rows (header)
+    /// Called after each start with (starts done, starts in all, evaluations of that start); may be empty.
+    std::function<void(std::size_t, std::size_t, std::size_t)> on_start = {};
 };
 
 struct StageErrors {
@@ -54,6 +64,7 @@ struct FitResult {
     bool identifiable = true;            ///< J^T J well conditioned (smallest/largest singular value > 1e-10)
     double residual_sigma = 0.0;         ///< s = sqrt(RSS/(N - p)) [strain]
     std::vector<std::size_t> rows;       ///< fitted row indices into the curve
+    std::size_t solved_rows = 0;         ///< rows the solver worked on (rows.size(), or its subsample)
     std::vector<double> model_strain;    ///< model strain at every row of the curve
     ErrorStats errors;                   ///< over the fitted rows
     std::vector<StageErrors> stage_errors;  ///< every stage

@@ -55,8 +55,11 @@ std::string fit_table(const StagedCurve& staged, const FitResult& fit) {
     std::string t;
     const std::string which = fit.fitted_stage == 0 ? fmt::format("all {} stages", staged.stages.size())
                                                     : fmt::format("stage {}", fit.fitted_stage);
-    t += fmt::format("creepdem fit: {} model, {} of {} ({} rows fitted)\n", model_name(fit.model), which,
-                     staged.curve.source, fit.rows.size());
+    t += fmt::format("creepdem fit: {} model, {} of {} ({} rows fitted{})\n", model_name(fit.model), which,
+                     staged.curve.source, fit.rows.size(),
+                     fit.solved_rows < fit.rows.size()
+                         ? fmt::format("; the solver on an even subsample of {}, the errors on all", fit.solved_rows)
+                         : "");
     t += describe_stages(staged);
     t += "  parameter          value           std. error   (relative)\n";
     for (std::size_t i = 0; i < fit.names.size(); ++i) {
@@ -120,16 +123,24 @@ nlohmann::json fit_json(const StagedCurve& staged, const FitResult& fit) {
     j["data"] = {{"file", c.source},
                  {"rows", c.size()},
                  {"columns", {c.time_column, c.stress_column, c.strain_column}},
-                 {"rows_fitted", fit.rows.size()}};
+                 {"rows_fitted", fit.rows.size()},
+                 {"rows_solved", fit.solved_rows}};
     j["solver"] = {{"method", "Levenberg-Marquardt (Eigen 3 unsupported/LevenbergMarquardt, MINPACK lmder)"},
                    {"unknowns", "ln(parameters)"},
                    {"starts", fit.starts},
                    {"starts_at_best", fit.starts_at_best},
                    {"evaluations", fit.evaluations},
                    {"status", fit.status}};
+    // The residuals of at most kResidualRows rows, evenly spaced (every k-th fitted row, the row of the
+    // largest relative error kept), so that fit.json stays small for a 1e6-row file.
+    constexpr std::size_t kResidualRows = 2000;
+    const std::size_t every = (fit.rows.size() + kResidualRows - 1) / kResidualRows;
+    j["residuals_every"] = every;
     nlohmann::json res = nlohmann::json::array();
     std::size_t stage_index = 0;
-    for (const std::size_t r : fit.rows) {
+    for (std::size_t i = 0; i < fit.rows.size(); ++i) {
+        const std::size_t r = fit.rows[i];
+        if (i % every != 0 && r != fit.errors.max_relative_index && i + 1 != fit.rows.size()) continue;
         while (staged.stages[stage_index].last_row < r) ++stage_index;
         res.push_back({{"line", c.line_numbers[r]},
                        {"time_s", c.time[r]},
@@ -169,7 +180,10 @@ LinePlot lab_strain_plot(const LabCurve& lab, const std::string& title, const st
     data.label = data_label;
     data.style = SeriesStyle::Points;
     data.color = "#0072B2";
-    for (std::size_t r = 0; r < lab.size(); ++r) {
+    // At most ~5,000 points (every k-th row): a 1e6-row file would otherwise write a 40 MB plot file.
+    constexpr std::size_t kMaxPoints = 5000;
+    const std::size_t every = (lab.size() + kMaxPoints - 1) / kMaxPoints;
+    for (std::size_t r = 0; r < lab.size(); r += every) {
         data.x.push_back(lab.time[r] / 3600.0);
         data.y.push_back(lab.strain[r] * 100.0);
     }

@@ -91,7 +91,9 @@ std::optional<double> unit_factor(std::string_view quantity, std::string_view un
 }
 
 LabCurve parse_lab_curve(std::string_view text, std::string_view source, const LabUnits& units) {
-    const CsvTable table = parse_csv(text, source);
+    // Only the candidate columns are read as numbers: any other column may hold text (sample names,
+    // comments) and is ignored, as docs/calibration.md says.
+    const CsvTable table = parse_csv(text, source, {}, [](std::string_view name) { return classify(std::string(name)).has_value(); });
     const std::array<const std::string*, 3> given = {&units.time, &units.stress, &units.strain};
     const std::array<std::string_view, 3> flags = {"--time-unit", "--stress-unit", "--strain-unit"};
 

@@ -143,4 +143,32 @@ TEST(RunCli, UnknownCommandIsNamedWithTheNearestOne) {
     fs::remove_all(d);
 }
 
+// Numeric flags say what they expected and name the flag: a negative count is refused, not wrapped
+// into an unsigned value; text where a number belongs says "not an integer" / "not a finite number".
+TEST(RunCli, NumericFlagsNameTheFlagAndWhatWasExpected) {
+    const fs::path d = scratch_dir("flags");
+    const std::string lab = (d / "lab.csv").string();
+    {
+        std::ofstream f(lab);
+        f << "time,stress,strain\n0,1e6,0.001\n1,1e6,0.0011\n2,1e6,0.0012\n3,1e6,0.0013\n";
+    }
+    struct Case {
+        std::string args, message;
+    };
+    const Case cases[] = {
+        {"fit " + lab + " --stage-min-rows -3", "--stage-min-rows: expected a whole number >= 1, got -3"},
+        {"fit " + lab + " --stage-min-rows 2.5", "--stage-min-rows: expected a whole number >= 1, got '2.5' (not an integer)"},
+        {"run x.toml --threads abc", "--threads: expected a whole number in [1, 1024], got 'abc' (not an integer)"},
+        {"run x.toml --max-steps -1", "--max-steps: expected a whole number >= 1, got -1"},
+        {"run x.toml --checkpoint-every nan", "--checkpoint-every: expected a number of seconds in [0, 1e9], got 'nan' (not a finite number)"},
+        {"fit " + lab + " --stage-tolerance 0.05x", "--stage-tolerance: expected a number, got '0.05x'"},
+    };
+    for (const Case& c : cases) {
+        const auto r = run(c.args, d);
+        EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+        EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    }
+    fs::remove_all(d);
+}
+
 }  // namespace

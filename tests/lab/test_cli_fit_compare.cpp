@@ -77,6 +77,29 @@ TEST(LabCli, SyntheticFileIsLabelledAndFitRecoversItsParameters) {
     EXPECT_FALSE(dir.has_temp_files());
 }
 
+// A large file (25,921 rows): the solver works on an even subsample and says so, the parameters are
+// still the truth's (noise-free: 1e-6), and fit.json keeps at most 2,000 residual rows (+ the row of
+// the largest error and the last).
+TEST(LabCli, ALargeFileIsFitOnASubsampleAndItsFitJsonStaysSmall) {
+    test::ScratchDir dir("labcli_large");
+    const fs::path lab = dir / "lab.csv";
+    const auto made = run(dir, fmt::format("synthetic-lab --model burgers --E1 4e9 --eta1 4.32e13 --E2 1e9 --eta2 8.64e14 "
+                                           "--stresses 2e6,4e6,6e6 --stage-duration 86400 --interval 10 --out '{}'",
+                                           lab.string()));
+    ASSERT_EQ(made.exit_code, 0) << made.err;
+    const auto fit = run(dir, fmt::format("fit --model burgers '{}' --out '{}'", lab.string(), (dir / "fit").string()));
+    ASSERT_EQ(fit.exit_code, 0) << fit.err;
+    EXPECT_NE(fit.err.find("25921 rows; the solver works on an even subsample of 5000"), std::string::npos) << fit.err;
+    EXPECT_NE(fit.err.find("start 8 of 8 done"), std::string::npos) << fit.err;
+    const auto j = nlohmann::json::parse(read_all(dir / "fit" / "fit.json"));
+    EXPECT_EQ(j["data"]["rows_fitted"].get<std::size_t>(), 25921u);
+    EXPECT_NEAR(static_cast<double>(j["data"]["rows_solved"].get<std::size_t>()), 5000.0, 5.0);
+    EXPECT_LE(j["residuals"].size(), 2002u);
+    EXPECT_EQ(j["residuals_every"].get<std::size_t>(), 13u);  // ceil(25921 / 2000)
+    const std::pair<const char*, double> truth[] = {{"E1", 4e9}, {"eta1", 4.32e13}, {"E2", 1e9}, {"eta2", 8.64e14}};
+    for (const auto& [key, value] : truth) EXPECT_NEAR(j[key]["value"].get<double>() / value, 1.0, 1e-6) << key;
+}
+
 TEST(LabCli, BbmFitWritesE3AndCompareReportsAKnownError) {
     test::ScratchDir dir("labcli");
     const fs::path lab = dir / "lab.csv";

@@ -85,6 +85,36 @@ TEST(CreepFit, BbmWithNoiseLandsWithinThreeStandardErrors) {
     expect_noisy_recovery(test::bbm_truth(), ModelKind::Bbm);
 }
 
+// Above max_solve_rows the solver works on an even subsample of each stage: noise-free, it still lands
+// on the truth (1e-6), the errors are those of every row; with noise the standard errors are those of
+// the subsample's estimate (each parameter within 3.5 of them, as above), and s estimates the noise
+// from every row.
+TEST(CreepFit, AnEvenSubsampleOfALargeFileRecoversTheParametersWithHonestErrors) {
+    const StagedCurve exact = test::staged(test::three_stage_test(test::bbm_truth()));
+    const FitResult fit = fit_creep_model(exact, FitOptions{.model = ModelKind::Bbm, .max_solve_rows = 30});
+    std::size_t stage_rows = 0;
+    for (const LabStage& st : exact.stages) stage_rows += st.rows();
+    EXPECT_EQ(fit.rows.size(), stage_rows);  // every stage row is in the errors
+    EXPECT_LE(fit.solved_rows, 33u);  // 10 of each stage's 48 rows, rounded
+    EXPECT_GE(fit.solved_rows, 27u);
+    const Eigen::VectorXd truth = truth_vector(test::bbm_truth());
+    for (Eigen::Index i = 0; i < truth.size(); ++i) EXPECT_NEAR(fit.values[i] / truth[i], 1.0, 1e-6) << fit.names[static_cast<std::size_t>(i)];
+    EXPECT_LT(fit.errors.mean_relative, 1e-8);
+
+    constexpr double kNoise = 2e-6;
+    SyntheticTest fine = test::three_stage_test(test::burgers_truth(), kNoise, 11);
+    fine.interval = 60.0;  // 4,320 rows
+    const StagedCurve noisy = test::staged(fine);
+    const FitResult sub = fit_creep_model(noisy, FitOptions{.model = ModelKind::Burgers, .max_solve_rows = 300});
+    ASSERT_LT(sub.solved_rows, 310u);
+    const Eigen::VectorXd burgers = truth_vector(test::burgers_truth());
+    for (Eigen::Index i = 0; i < burgers.size(); ++i) {
+        const double z = (std::log(sub.values[i]) - std::log(burgers[i])) / sub.log_standard_errors[i];
+        EXPECT_LT(std::abs(z), 3.5) << sub.names[static_cast<std::size_t>(i)];
+    }
+    EXPECT_NEAR(sub.residual_sigma / kNoise, 1.0, 0.05);  // 4,316 degrees of freedom: sd of s 1.1 %
+}
+
 TEST(CreepFit, ReportsErrorsPerStageAndOverall) {
     const StagedCurve data = test::staged(test::three_stage_test(test::burgers_truth(), 2e-6, 3));
     const FitResult fit = fit_creep_model(data, FitOptions{.model = ModelKind::Burgers});

@@ -59,6 +59,17 @@ TEST(LabCurve, IgnoresColumnsWhoseSuffixIsNotAUnit) {
     EXPECT_DOUBLE_EQ(c.stress[0], 2e6);
 }
 
+TEST(LabCurve, TextColumnsAreIgnoredAndANumberColumnStillChecked) {
+    // A sample name, an empty comment and a note in text beside the three columns: read as documented.
+    const auto c = parse_lab_curve("sample,time_h,stress_MPa,strain_percent,note\nA-1,1,2,0.2,\nA-1,2,2,0.25,cracked at top\n",
+                                   "lab.csv");
+    ASSERT_EQ(c.size(), 2u);
+    EXPECT_DOUBLE_EQ(c.time[1], 7200.0);
+    EXPECT_DOUBLE_EQ(c.strain[1], 0.0025);
+    // Text in one of the three columns is still a located error.
+    expect_error("time_h,stress_MPa,strain_percent\n1,2,0.2\n2,two,0.25\n", {"lab.csv:3", "stress_MPa", "expected a number"});
+}
+
 TEST(LabCurve, BareNamesTakeTheirUnitsFromTheCaller) {
     const auto c = parse_lab_curve("time,stress,strain\n0,0,0\n1,2,0.001\n", "lab.csv",
                                    LabUnits{.time = "d", .stress = "MPa", .strain = "fraction"});
