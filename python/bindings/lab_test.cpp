@@ -284,17 +284,14 @@ void bind_lab_test(py::module_& m) {
             "physical_time_creep",
             [](PyLabTest& t, double rate_tolerance, double equilibrium_tolerance, double event_time_tolerance,
                double max_step_fraction, double min_step_factor, std::uint64_t max_relaxation_cycles,
-               std::uint64_t max_cascade_cycles, double failure_strain, std::uint64_t load_increments) {
-                if (load_increments < 1) throw InputError("physical_time_creep: load_increments must be >= 1");
+               std::uint64_t max_cascade_cycles, double failure_strain) {
                 const PhysicalTimeSettings s{rate_tolerance,  equilibrium_tolerance, event_time_tolerance, max_step_fraction,
-                                             min_step_factor, max_relaxation_cycles, max_cascade_cycles,   failure_strain,
-                                             load_increments};
+                                             min_step_factor, max_relaxation_cycles, max_cascade_cycles,   failure_strain};
                 return std::make_unique<PhysicalTimeCreep>(t.test(), s);
             },
             py::keep_alive<0, 1>(), py::arg("rate_tolerance") = 0.025, py::arg("equilibrium_tolerance") = 1e-6,
             py::arg("event_time_tolerance") = 1e-6, py::arg("max_step_fraction") = 0.2, py::arg("min_step_factor") = 1e-4,
             py::arg("max_relaxation_cycles") = 200000, py::arg("max_cascade_cycles") = 2000000, py::arg("failure_strain") = 0.05,
-            py::arg("load_increments") = 1,
             "The physical-time creep solver on this test (after relax): checks that the problem is quasi-static\n"
             "(InputError otherwise); its hold(stress, duration) stages run in physical time with real viscosities.")
         .def(

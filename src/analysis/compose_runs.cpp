@@ -125,7 +125,7 @@ std::vector<fs::path> compose_runs(const std::vector<fs::path>& run_dirs, const 
         const fs::path rose = runs.back().crack_pattern_dir / "crack_rose.png";
         if (fs::exists(rose)) roses.push_back(rose);
     }
-    ensure_directory(out);
+    prepare_output_directory(out);
     std::vector<fs::path> written;
 
     LinePlot plot;

@@ -57,7 +57,7 @@ nlohmann::json reanalyse_run(const fs::path& run_dir, const fs::path& out, const
         auto tail = [&](const char* c) { return h.column(c).subspan(first); };
         stages = crack_counts_by_stage(tail("axial_strain"), tail("axial_stress"), tail("cracks_tension"), tail("cracks_shear"));
     }
-    ensure_directory(out);
+    prepare_output_directory(out);
     const auto name_it = summary.find("name");
     const std::string name = name_it != summary.end() && name_it->is_string() ? name_it->get<std::string>() : "run";
     nlohmann::json j = write_crack_pattern(out, cracks, sc.flaws, o, stages, name + ": crack orientations");

@@ -51,7 +51,7 @@ nlohmann::json curve_summary(const StudyCurve& curve, const LoadUnloadProtocol& 
 }  // namespace
 
 std::vector<std::filesystem::path> write_parameter_study(const std::filesystem::path& dir) {
-    ensure_directory(dir);
+    prepare_output_directory(dir);
     const LoadUnloadProtocol protocol = paper_study_protocol();
     std::vector<std::filesystem::path> written;
     nlohmann::json summary = {

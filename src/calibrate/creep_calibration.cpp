@@ -208,7 +208,7 @@ int run_creep_calibration(const CreepCalibrationOptions& o) {
         }
     }
     const double phi = creep_share(base, protocol.time_scale, o.threads);  // also makes the specimen once, before any run
-    ensure_directory(o.out);
+    prepare_output_directory(o.out);
 
     std::printf("creepdem calibrate-creep: %s to %s\n  stage %.4g MPa for %.4g h (time scale %.3g); share of Burgers "
                 "contacts phi = %.4f; tolerance %.3g %%\n",

@@ -75,7 +75,7 @@ int run_ucs_calibration(const UcsCalibrationOptions& o) {
     validate(o.targets);
     const Scenario base = read_scenario(o.scenario);
     (void)scaled_scenario(base, 1.0, 1.0);  // checks the scenario before any run
-    ensure_directory(o.out);
+    prepare_output_directory(o.out);
     std::printf("creepdem calibrate: %s, targets E50 %.4g GPa, UCS %.4g MPa, tolerance %.3g %%\n",
                 o.scenario.string().c_str(), o.targets.young_modulus / 1e9, o.targets.ucs / 1e6,
                 100.0 * o.targets.tolerance);

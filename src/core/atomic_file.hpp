@@ -1,14 +1,16 @@
 #pragma once
-// Atomic output files: content goes to "<path>.tmp-<pid>" and is renamed over <path> only when it is
-// complete, so a killed run never leaves a truncated CSV, JSON or picture behind.
+// Atomic output files: content goes to "<path>.tmp-<pid>", is flushed to the disk (fsync), and is renamed
+// over <path> only when it is complete, the folder's entry synced too; so neither a killed run nor a
+// power loss leaves a truncated CSV, JSON or picture behind. A temporary file left by a process that
+// was killed mid-write is removed the next time a command of this program prepares that folder.
 
 #include <filesystem>
 #include <string_view>
 
 namespace creepdem {
 
-/// Writes `content` to `path` atomically (temp file in the same directory, fsync-free rename).
-/// Creates missing parent directories. Throws InputError naming the path on failure.
+/// Writes `content` to `path` atomically (temp file in the same directory, fsync, rename, fsync of the
+/// directory). Creates missing parent directories. Throws InputError naming the path on failure.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
 /// Temporary sibling path for a file that another program (gnuplot, cairo) writes before we
@@ -18,5 +20,9 @@ void commit_temp_file(const std::filesystem::path& temp, const std::filesystem::
 
 /// Creates `dir` (and parents) or throws InputError saying why it cannot.
 void ensure_directory(const std::filesystem::path& dir);
+
+/// ensure_directory, then removes the temporary files ("<name>.tmp-<pid>") in `dir` whose process no
+/// longer runs: what a kill during a write left behind. For the folder a command writes its outputs to.
+void prepare_output_directory(const std::filesystem::path& dir);
 
 }  // namespace creepdem

@@ -52,7 +52,7 @@ nlohmann::json compare_json(const SimCurve& sim, const StagedCurve& lab, const C
 
 std::vector<std::filesystem::path> write_compare_outputs(const std::filesystem::path& dir, const SimCurve& sim,
                                                          const StagedCurve& lab, const CompareResult& res) {
-    ensure_directory(dir);
+    prepare_output_directory(dir);
     std::vector<std::filesystem::path> written;
     write_json_atomically(dir / "compare.json", compare_json(sim, lab, res));
     written.push_back(dir / "compare.json");

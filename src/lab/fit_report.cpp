@@ -193,7 +193,7 @@ LinePlot lab_strain_plot(const LabCurve& lab, const std::string& title, const st
 
 std::vector<std::filesystem::path> write_fit_outputs(const std::filesystem::path& dir, const StagedCurve& staged,
                                                      const FitResult& fit) {
-    ensure_directory(dir);
+    prepare_output_directory(dir);
     std::vector<std::filesystem::path> written;
     write_json_atomically(dir / "fit.json", fit_json(staged, fit));
     written.push_back(dir / "fit.json");

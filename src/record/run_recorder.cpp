@@ -30,8 +30,8 @@ RunRecorder::RunRecorder(const Scenario& scenario, const World& world, RecorderO
       history_(joined(world_history_columns(world), protocol_columns)),
       flusher_(options_.flush_seconds),
       start_s_(steady_seconds()) {
-    ensure_directory(options_.dir);
-    if (options_.vtk) ensure_directory(options_.dir / "vtk");
+    prepare_output_directory(options_.dir);
+    if (options_.vtk) prepare_output_directory(options_.dir / "vtk");
     if (options_.progress) progress_ = std::make_unique<ProgressReporter>(scenario.name, 1.0);
 }
 

@@ -182,8 +182,6 @@ void read_creep(TableReader& t, Scenario& s) {
             t.integer_or("max_relaxation_cycles", static_cast<std::int64_t>(p.max_relaxation_cycles), 1, INT64_MAX));
         p.max_cascade_cycles = static_cast<std::uint64_t>(
             t.integer_or("max_cascade_cycles", static_cast<std::int64_t>(p.max_cascade_cycles), 1, INT64_MAX));
-        p.load_increments = static_cast<std::uint64_t>(
-            t.integer_or("load_increments", static_cast<std::int64_t>(p.load_increments), 1, 10000));
     }
     if (!s.specimen) t.fail("kind", "the creep protocol needs a [specimen]");
     t.finish();

@@ -95,7 +95,6 @@ struct CreepProtocolDef {
     double min_step_factor = 1e-4;          ///< implicit: h >= this x the shortest viscous time [-]
     std::uint64_t max_relaxation_cycles = 200000;  ///< implicit: FIRE cycles per solve before giving up
     std::uint64_t max_cascade_cycles = 2000000;    ///< implicit: cycles of one cascade before "runaway"
-    std::uint64_t load_increments = 1;             ///< implicit: equal stress increments of each load change [-]
     /// Lateral stress held by servo-controlled side walls [Pa]; 0 = unconfined. When > 0 the specimen
     /// is consolidated to it isotropically before the first stage; stage stresses are the axial stress.
     double confining_stress = 0.0;

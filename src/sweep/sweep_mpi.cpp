@@ -72,7 +72,7 @@ std::string receive_text(int from, int tag, int& source) {
 }
 
 int hand_out(const SweepDef& def, const SweepOptions& options, const std::vector<PreparedPoint>& points, int ranks) {
-    ensure_directory(options.out);
+    prepare_output_directory(options.out);
     std::vector<PointOutcome> outcomes(points.size());
     std::size_t done_before = 0;
     const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before);

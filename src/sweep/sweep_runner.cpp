@@ -382,7 +382,7 @@ int finish_sweep(const SweepDef& def, const SweepOptions& options, const std::ve
 
 int run_sweep(const SweepDef& def, const SweepOptions& options) {
     if (started_by_mpirun()) return run_sweep_mpi(def, options);
-    ensure_directory(options.out);
+    prepare_output_directory(options.out);
     const std::vector<PreparedPoint> points = prepare_points(def, options);
     std::vector<PointOutcome> outcomes(points.size());
     std::size_t done_before = 0;

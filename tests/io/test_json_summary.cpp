@@ -2,6 +2,8 @@
 #include <limits>
 #include <string>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -83,6 +85,25 @@ TEST(JsonSummary, FailedWriteLeavesNoTargetAndNoTempFile) {
     EXPECT_THROW(write_json_atomically(target, nlohmann::json{{"a", 1}}), InputError);
     EXPECT_FALSE(std::filesystem::exists(temp_path_for(target)));
     EXPECT_EQ(dir.entries(), std::vector<std::string>{"summary.json"});
+}
+
+// A kill during a write leaves "<name>.tmp-<pid>" behind; the next command that prepares the folder
+// removes the ones whose process is gone, and keeps those of a running process (this one's: it may be
+// writing) and files that only look alike.
+TEST(AtomicFile, StaleTempFilesOfDeadProcessesAreRemovedWhenTheFolderIsPrepared) {
+    test::ScratchDir dir;
+    auto touch = [&](const std::string& name) {
+        write_file_atomically(dir / "staging", "x");
+        std::filesystem::rename(dir / "staging", dir / name);
+    };
+    touch("summary.json.tmp-999999999");   // above any pid_max: no such process
+    touch("history.csv.tmp-2147483000");   // likewise
+    const std::string mine = "fit.json.tmp-" + std::to_string(static_cast<long>(::getpid()));
+    touch(mine);
+    touch("notes.tmp-draft");              // not a pid
+    touch("history.csv");
+    prepare_output_directory(dir.path());
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{mine, "history.csv", "notes.tmp-draft"}));
 }
 
 }  // namespace

@@ -176,10 +176,10 @@ TEST(CreepImplicitVsExplicit, CreepCurveEqualsTheExplicitSchemeExtrapolatedToFul
     EXPECT_LT(r.convergence[0], 3.0);
     // Reference section 8, T3: within 1 % of the stage creep at every sample.
     EXPECT_LT(r.worst, 0.01);
-    // At the stage end the reference asks 0.2 %; measured +0.27 % (worst +0.70 %). With friction the reference itself
-    // depends on the load path: the explicit curve extrapolated from the servo's quasi-static ramps moved
-    // by -0.56 .. +0.35 % of the creep with the servo's settings, and the implicit one by -0.51 % between
-    // its single-solve load change and a ramp in 64 solves (load_increments; docs/creep-physical-time.md,
+    // At the stage end the reference asks 0.2 %; measured -0.029 % (worst 0.38 %). With friction the
+    // reference itself depends on the load path: the explicit curve extrapolated from the servo's
+    // quasi-static ramps moved by -0.56 .. +0.35 % of the creep with the servo's settings, and the
+    // implicit one by up to 0.5 % with how its load change is solved (docs/creep-physical-time.md,
     // "Friction in the solves"). The check is at 0.5 %, the half-width of the reference's spread.
     EXPECT_LT(std::abs(r.end_error), 0.005);
 }

@@ -146,7 +146,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "01f73792fc035441");
+                    "5beb8846fda07f6a");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -174,7 +174,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "6ffb38f0d998fe05");
+                    "0d1de298872be2ec");
 }
 
 }  // namespace

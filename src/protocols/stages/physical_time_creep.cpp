@@ -117,10 +117,7 @@ FirePlaten PhysicalTimeCreep::platen_at(const PhysicalTimeHoldResult& st, double
 // the break in thousands of solves: issue of a ramp that "stalled" at 4.008 of 6 MPa).
 std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
     std::uint64_t cycles_used = 0;
-    // The next mark of the ramp's load_increments equal pieces after `done`.
-    const double pieces = static_cast<double>(s_.load_increments);
-    auto next_mark = [&](double from) { return std::min(1.0, (std::floor(from * pieces * (1.0 + 1e-12)) + 1.0) / pieces); };
-    double done = 0.0, trial = next_mark(0.0);
+    double done = 0.0, trial = 1.0;
     bool elastic = true;
     double above = 2.0;  // > 1: no break bracketed
     std::vector<BondRatio> ratios_above;
@@ -150,7 +147,10 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
         const std::optional<FireStart> guess =
             load_increment_ != 0.0 ? predicted_move(load_from_, load_to_, d * st.increment / load_increment_) : std::nullopt;
         world_.set_bond_failure(false);
-        const FireResult r = creep_step(world_, 0.0, fs_creep_, pl, guess ? &*guess : nullptr);
+        // Friction follows the solve's path here, as in a cascade (TrialStep::Cascade): a return mapping
+        // over a whole load change made FIRE diverge near the strength (docs/creep-physical-time.md,
+        // "Friction in the solves"). The Burgers networks are locked elastic from the committed state.
+        const FireResult r = creep_step(world_, 0.0, fs_creep_, pl, guess ? &*guess : nullptr, TrialStep::Cascade);
         world_.set_bond_failure(true);
         st.load_cycles += r.cycles;
         total_cycles_ += r.cycles;
@@ -174,7 +174,7 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
                                         st.load_location_solves, world_.crack_counts().total(), total_cycles_));
         if (e.first_crossing > d) {  // no located bond reached its strength
             done = fraction;
-            trial = next_mark(done);
+            trial = 1.0;
             if (world_.cracks().size() > cracks_before) {  // a bond of a model not located in time broke in the solve
                 elastic = false;
                 forget_bracket();
@@ -201,7 +201,7 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
         break_bonds_due(world_, before, after, d, kLoadEventTolerance);
         forget_bracket();
         done = fraction;
-        trial = next_mark(done);
+        trial = 1.0;
         ++st.load_events;
         if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
     }

@@ -40,11 +40,6 @@ struct PhysicalTimeSettings {
     std::uint64_t max_relaxation_cycles = 200000;  ///< FIRE cycles per solve before giving up
     std::uint64_t max_cascade_cycles = 2000000;    ///< cycles of one cascade before "runaway"
     double failure_strain = 0.05;           ///< creep failure at this axial strain [-]
-    /// Each load change is ramped in at most 1/load_increments of its stress per solve. Each solve is a
-    /// return mapping from the committed state (one backward-Euler step of the friction law), so more
-    /// increments follow the quasi-static load path of a frictional specimen more closely
-    /// (docs/creep-physical-time.md, "Friction in the solves") [-], >= 1.
-    std::uint64_t load_increments = 1;
 };
 
 /// One hold as the solver ran it: the shared record, the outcome and the solver's counters.
