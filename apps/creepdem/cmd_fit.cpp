@@ -32,7 +32,8 @@ int run_fit(const FitCliOptions& o) {
     options.model = o.model == "bbm" ? lab::ModelKind::Bbm : lab::ModelKind::Burgers;
     options.stage = o.stage;
     std::size_t rows = 0;
-    for (const lab::LabStage& st : staged.stages) rows += st.rows();
+    for (const lab::LabStage& st : staged.stages)
+        if (o.stage == 0 || st.number == o.stage) rows += st.rows();
     if (rows > options.max_solve_rows) {  // a large file: say what the solver does while it works
         std::fprintf(stderr, "creepdem fit: %zu rows; the solver works on an even subsample of %zu\n", rows,
                      options.max_solve_rows);

@@ -23,6 +23,8 @@ void ensure_directory(const std::filesystem::path& dir);
 
 /// ensure_directory, then removes the temporary files ("<name>.tmp-<pid>") in `dir` whose process no
 /// longer runs: what a kill during a write left behind. For the folder a command writes its outputs to.
+/// The pid is looked up on this machine: a folder must not be written from two machines at once (a
+/// sweep gives each point's folder to one rank, and its root is prepared before any rank starts).
 void prepare_output_directory(const std::filesystem::path& dir);
 
 }  // namespace creepdem

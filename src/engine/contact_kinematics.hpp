@@ -26,10 +26,10 @@ struct ContactGeometry {
 /// docs/creep-physical-time.md, "Friction in the solves").
 enum class TrialStep : unsigned char {
     None,           ///< explicit cycling: every law cycle by cycle
-    Cascade,        ///< a cascade, clock frozen: the Burgers networks elastic from the committed state
-                    ///< (dashpots locked); friction follows the cascade's path, cycle by cycle
-    ReturnMapping,  ///< a creep step or a load solve: every path-dependent law (friction, the Burgers
-                    ///< networks) from the state committed when the solve began plus the total increment
+    Cascade,        ///< a load change or a cascade, clock frozen: the Burgers networks elastic from the
+                    ///< committed state (dashpots locked); friction follows the solve's path, cycle by cycle
+    ReturnMapping,  ///< a creep step: every path-dependent law (friction, the Burgers networks) from the
+                    ///< state committed when the step began plus the total increment
 };
 
 struct ContactKinematics {

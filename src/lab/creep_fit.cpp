@@ -264,15 +264,19 @@ FitResult fit_creep_model(const StagedCurve& staged, const FitOptions& options) 
     result.values = best_x.array().exp();
     // Uncertainty from the Jacobian at the optimum (header comment): the Jacobian of the rows the
     // estimate was made from, the noise s from every fitted row.
-    const Residuals all_rows(options.model, steps, times, data, scale);
-    VectorXd f_all(n);
-    all_rows(best_x, f_all);
+    double rss = best_cost;
+    if (n_solve < n) {
+        const Residuals all_rows(options.model, steps, times, data, scale);
+        VectorXd f_all(n);
+        all_rows(best_x, f_all);
+        rss = f_all.squaredNorm();
+    }
     MatrixXd jac;
     functor.df(best_x, jac);
     const Eigen::JacobiSVD<MatrixXd> svd(jac, Eigen::ComputeThinV);
     const VectorXd sv = svd.singularValues();
     result.identifiable = sv.minCoeff() > kRankTolerance * sv.maxCoeff();
-    const double s2 = f_all.squaredNorm() / static_cast<double>(n - p);
+    const double s2 = rss / static_cast<double>(n - p);
     result.residual_sigma = std::sqrt(s2) * scale;
     MatrixXd cov = MatrixXd::Zero(p, p);
     for (Eigen::Index k = 0; k < p; ++k) {

@@ -51,32 +51,29 @@ void for_each_trial_table(World& world, F&& f) {
     });
 }
 
+// Calls f(table) for the tables whose trial-step hooks a solve of `mode` uses: every model's in a
+// creep step (ReturnMapping); in a load change or cascade only the viscous models' (friction follows
+// the solve's path there).
+template <class F>
+void for_each_table_in_step(World& world, TrialStep mode, F&& f) {
+    if (mode == TrialStep::ReturnMapping) for_each_trial_table(world, f);
+    else if (mode == TrialStep::Cascade) for_each_creep_table(world, [&](auto& t, bool) { f(t); });
+}
+
 }  // namespace
 
 void begin_creep_step(World& world, double h, TrialStep mode) {
     CREEPDEM_ASSERT(mode != TrialStep::None);
-    if (mode == TrialStep::ReturnMapping) {
-        for_each_trial_table(world, [&](auto& t) {
-            for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
-        });
-    } else {  // a cascade: only the viscous networks are held; friction follows the path
-        for_each_creep_table(world, [&](auto& t, bool) {
-            for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
-        });
-    }
+    for_each_table_in_step(world, mode, [&](auto& t) {
+        for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
+    });
     world.set_trial_step(mode);
 }
 
 void end_creep_step(World& world) {
-    if (world.trial_step() == TrialStep::ReturnMapping) {
-        for_each_trial_table(world, [&](auto& t) {
-            for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
-        });
-    } else if (world.trial_step() == TrialStep::Cascade) {
-        for_each_creep_table(world, [&](auto& t, bool) {
-            for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
-        });
-    }
+    for_each_table_in_step(world, world.trial_step(), [&](auto& t) {
+        for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
+    });
     world.set_trial_step(TrialStep::None);
 }
 

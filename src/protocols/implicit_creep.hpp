@@ -17,9 +17,10 @@ namespace creepdem {
 
 /// Opens a trial step of length h [s] (h = 0: the clock frozen, dashpots locked) at every contact,
 /// ball-ball and ball-wall (World::set_trial_step; docs/creep-physical-time.md, "Friction in the
-/// solves"). ReturnMapping (creep steps, load solves): the Burgers networks relax over h, the frictional
-/// laws keep their committed shear force, and every law is evaluated from that state and the total
-/// increment. Cascade: only the Burgers networks are held (h = 0); friction follows the cascade's path.
+/// solves"). ReturnMapping (creep steps): the Burgers networks relax over h, the frictional laws keep
+/// their committed shear force, and every law is evaluated from that state and the total increment.
+/// Cascade (load changes and cascades, h = 0): only the Burgers networks are held; friction follows
+/// the solve's path.
 void begin_creep_step(World& world, double h, TrialStep mode = TrialStep::ReturnMapping);
 /// Commits the step at every contact: the converged trial is the new state, its dissipation booked.
 void end_creep_step(World& world);

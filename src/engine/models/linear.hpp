@@ -6,7 +6,7 @@
 // Normal:  Fn_l = kn * overlap (absolute form, so it is conservative)          [PFC linear, Fn^l]
 //          Fn_d = cn * (-vn), cn = 2 beta sqrt(m* kn)                           [PFC dp_nratio, full mode]
 // Shear:   Fs  <- Fs - ks * dus, then |Fs| <= mu * Fn_l                          [incremental, Coulomb]
-//          in a creep step or load solve of the physical-time solver (k.trial == ReturnMapping):
+//          in a creep step of the physical-time solver (k.trial == ReturnMapping):
 //          Fs = clamp(Fs_0 - ks * sum(dus), +-mu Fn_l), Fs_0 the force committed when the step began
 //          (docs/theory/physical-time-creep.md §6, Pitfall 7): the slip of a step is a function of its
 //          end state, not of the solver's path to it.

@@ -28,8 +28,8 @@
 //     g <= 0: F_n = F_s = 0 (open joint; shear history forgotten)
 //     |F_s*| > mu F_n: F_s = mu F_n F_s*/|F_s*|, and the slip u_slip = (|F_s*| - mu F_n)/(ks_bar A)
 //     dilates the joint: g += u_slip tan(psi), F_n = kn_bar A g   (PFC: F_n += kn_bar A u_slip tan psi)
-//   in a creep step or load solve of the physical-time solver (k.trial == ReturnMapping) the unbonded rules are a return
-//     mapping from the committed joint: F_s* = F_s,0 - ks_bar A sum(dU_s), and the slip and dilation
+//   in a creep step of the physical-time solver (k.trial == ReturnMapping) the unbonded rules are a
+//     return mapping from the committed joint: F_s* = F_s,0 - ks_bar A sum(dU_s), and the slip and dilation
 //     are those of the whole step (docs/theory/physical-time-creep.md §6, Pitfall 7); a bond that
 //     breaks inside the solve starts the mapping at its break.
 // The force on body 2 is F_n n_j + F_s t_j, returned in the engine's centre-line frame
