@@ -5,6 +5,7 @@ target_sources(creepdem PRIVATE
   cmd_sweep.cpp
   cmd_creep_life.cpp
   cmd_bench.cpp
+  bench_workloads.cpp
   cmd_fit.cpp
   cmd_compare.cpp
   cmd_synthetic_lab.cpp

@@ -2,6 +2,7 @@ target_sources(creepdem_engine PRIVATE
   broad_phase.cpp
   crack.cpp
   fire.cpp
+  thread_governor.cpp
   world.cpp
   models/burgers.cpp
   models/linear.cpp

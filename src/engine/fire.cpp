@@ -112,7 +112,6 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
     double correction = 0.0;
     const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
     std::vector<PowerSums> partial(blocks);
-    const int threads = world.threads();
 
     auto platen_error = [&] {
         if (!platen) return 0.0;
@@ -206,7 +205,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         }
         // Net force and moment of each grain from its velocity change (no damping: dv = dt F/m).
         const double inv_dt = 1.0 / dt;
-#pragma omp parallel for num_threads(threads) schedule(static) if (blocks > 1)
+#pragma omp parallel for num_threads(world.threads()) schedule(static) if (blocks > 1)
         for (std::size_t b = 0; b < blocks; ++b) {
             PowerSums ps;
             const std::size_t end = std::min(n, (b + 1) * kSumBlock);
@@ -282,7 +281,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         }
         const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(n);
         double moved = 0.0;
-#pragma omp parallel for num_threads(threads) schedule(static) if (count > 4096) reduction(max : moved)
+#pragma omp parallel for num_threads(world.threads()) schedule(static) if (count > 4096) reduction(max : moved)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
             if (p.inv_mass[i] == 0.0) continue;
             const double fx = (p.vx[i] - vx0[i]) * inv_dt / p.inv_mass[i];

@@ -27,6 +27,7 @@
 #include "engine/crack.hpp"
 #include "engine/models/model_list.hpp"
 #include "engine/particles.hpp"
+#include "engine/thread_governor.hpp"
 #include "engine/wall.hpp"
 
 namespace cereal {
@@ -167,9 +168,14 @@ public:
     /// docs/theory/physical-time-creep.md §6). An upper bound of the modulus: the wave speed from it is
     /// an upper bound. `volume`: the specimen's (width x height x thickness) [m^3].
     double affine_p_wave_modulus(double volume) const;
+    /// OpenMP threads of the next step.
     int threads() const { return threads_; }
-    /// Changes the number of OpenMP threads (0 = OpenMP default); results do not depend on it.
+    /// Changes the number of OpenMP threads; results do not depend on it. N > 0: exactly N. 0 = auto:
+    /// up to all cores, the count chosen by measurement as the run goes (engine/thread_governor.hpp).
     void set_threads(int threads);
+    /// Whether the thread count is chosen by measurement (threads = 0), and how.
+    bool threads_auto() const { return settings_.threads <= 0; }
+    const ThreadGovernor& thread_governor() const { return governor_; }
     std::size_t contact_count() const;        ///< all contacts in the tables (touching or within skin)
     std::size_t active_contact_count() const; ///< contacts carrying force (overlap > 0 or bonded)
     std::uint64_t search_count() const { return searches_; }
@@ -234,6 +240,7 @@ private:
 
     WorldSettings settings_;
     int threads_ = 1;
+    ThreadGovernor governor_;  // chooses threads_ when settings_.threads = 0
     ParticleStore p_;
     std::vector<Wall> walls_;
     Tables ball_tables_, wall_tables_;

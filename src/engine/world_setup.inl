@@ -5,7 +5,7 @@ namespace creepdem {
 
 template <class Models>
 BasicWorld<Models>::BasicWorld(WorldSettings settings) : settings_(settings) {
-    threads_ = settings_.threads > 0 ? settings_.threads : omp_get_max_threads();
+    set_threads(settings_.threads);
     specs_.push_back(typename std::tuple_element_t<0, Models>::Params{});
     specs_.push_back(typename std::tuple_element_t<0, Models>::Params{});
     ball_wall_spec_ = 1;
@@ -15,7 +15,12 @@ BasicWorld<Models>::BasicWorld(WorldSettings settings) : settings_(settings) {
 template <class Models>
 void BasicWorld<Models>::set_threads(int threads) {
     settings_.threads = threads;
-    threads_ = threads > 0 ? threads : omp_get_max_threads();
+    if (threads > 0) {
+        threads_ = threads;
+    } else {
+        governor_ = ThreadGovernor(omp_get_max_threads());
+        threads_ = governor_.threads();
+    }
 }
 
 template <class Models>

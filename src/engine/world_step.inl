@@ -320,6 +320,10 @@ void BasicWorld<Models>::step() {
     if (std::max(2.0 * max_disp_, max_disp_ + wall_move_) >= skin_) needs_search_ = true;
     time_ += dt_;
     ++steps_;
+    if (threads_auto() && governor_.wants_clock()) {
+        const auto now = std::chrono::steady_clock::now().time_since_epoch();
+        threads_ = governor_.step_done(std::chrono::duration<double>(now).count());
+    }
 }
 
 }  // namespace creepdem

@@ -156,7 +156,17 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
     s["simulated_time_s"] = json_number(world.time());
     s["timestep_s"] = json_number(world.current_timestep());
     s["critical_timestep_s"] = json_number(world.critical_timestep());
-    s["threads"] = world.threads();
+    if (world.threads_auto()) {
+        // Chosen by measurement as the run went (engine/thread_governor.hpp): the steps run on each count.
+        const ThreadGovernor& g = world.thread_governor();
+        s["threads"] = "auto";
+        nlohmann::json share = nlohmann::json::object();
+        for (std::size_t k = 0; k < g.candidates().size(); ++k)
+            share[std::to_string(g.candidates()[k])] = g.steps_per_candidate()[k];
+        s["steps_by_thread_count"] = share;
+    } else {
+        s["threads"] = world.threads();
+    }
     s["contact_searches"] = world.search_count();
     s["wall_clock_s"] = json_number(seconds);
     s["particle_steps_per_s"] =

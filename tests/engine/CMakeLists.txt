@@ -8,6 +8,7 @@ creepdem_add_tests(creepdem_tests_engine unit
   test_smooth_joint.cpp
   test_world.cpp
   test_toy_model.cpp
+  test_thread_governor.cpp
 )
 creepdem_add_tests(creepdem_tests_engine_physics physics
   test_bbm_assembly.cpp
