@@ -148,9 +148,11 @@ private:
                          static_cast<unsigned long long>(s["load_cycles"].get<std::uint64_t>() + s["step_cycles"].get<std::uint64_t>() +
                                                          s["cascade_cycles"].get<std::uint64_t>()));
         }
-        std::fprintf(stderr, "%s: %llu cycles in all; explicit time-scaled estimate %.3g (speed-up %.3g)\n", sc_.name.c_str(),
-                     static_cast<unsigned long long>(total_cycles), explicit_cycles,
-                     total_cycles ? explicit_cycles / static_cast<double>(total_cycles) : 0.0);
+        const double wall = test_.recorder().elapsed_seconds();
+        std::fprintf(stderr, "%s: %llu cycles in all; explicit time-scaled estimate %.3g (speed-up %.3g); wall-clock time "
+                     "%d min %02d s\n", sc_.name.c_str(), static_cast<unsigned long long>(total_cycles), explicit_cycles,
+                     total_cycles ? explicit_cycles / static_cast<double>(total_cycles) : 0.0, static_cast<int>(wall / 60.0),
+                     static_cast<int>(wall) % 60);
         if (outcome_.failure) print_creep_failure(sc_.name, *outcome_.failure, 4);
         std::fprintf(stderr, "%s: results in %s\n", sc_.name.c_str(), options_.dir.string().c_str());
     }
