@@ -23,16 +23,6 @@ struct PowerSums {
     double free = 0.0;        // number of free grains
 };
 
-// Mean force of the contacts that carry one [N] (the denominator of the ratio).
-double mean_contact_force(const World& world) {
-    double sum = 0.0, count = 0.0;
-    world.for_each_contact([&](const ContactView& c) {
-        sum += std::sqrt(c.fn * c.fn + c.fs * c.fs);  // not hypot: no overflow risk here, and hypot cost 18 % of a cycle
-        count += 1.0;
-    });
-    return count > 0.0 ? sum / count : 0.0;
-}
-
 // The World's contacts have seen the positions before its last move, not the move itself (the next
 // cycle computes its increments from the velocity that made it): undo the move and stop everything,
 // so that positions, velocities and contact states agree at rest.
@@ -108,6 +98,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         world.walls()[platen->side_walls[k].wall].velocity = {0.0, 0.0};
     }
     std::vector<double> vx0(n), vy0(n), w0(n);
+    std::vector<double> fx_net(n), fy_net(n), mz_net(n);  // each cycle's net forces, for the mixing loop
     const double r_min = n ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
     double correction = 0.0;
     const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
@@ -214,6 +205,9 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
                 const double fx = (p.vx[i] - vx0[i]) * inv_dt / p.inv_mass[i];
                 const double fy = (p.vy[i] - vy0[i]) * inv_dt / p.inv_mass[i];
                 const double mz = (p.omega[i] - w0[i]) * inv_dt / p.inv_inertia[i];
+                fx_net[i] = fx;
+                fy_net[i] = fy;
+                mz_net[i] = mz;
                 ps.power += fx * p.vx[i] + fy * p.vy[i] + mz * p.omega[i];
                 ps.v2 += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
                 ps.f2 += fx * fx + fy * fy;
@@ -284,9 +278,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
 #pragma omp parallel for num_threads(world.threads()) schedule(static) if (count > 4096) reduction(max : moved)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
             if (p.inv_mass[i] == 0.0) continue;
-            const double fx = (p.vx[i] - vx0[i]) * inv_dt / p.inv_mass[i];
-            const double fy = (p.vy[i] - vy0[i]) * inv_dt / p.inv_mass[i];
-            const double mz = (p.omega[i] - w0[i]) * inv_dt / p.inv_inertia[i];
+            const double fx = fx_net[i], fy = fy_net[i], mz = mz_net[i];  // those of the power sums
             const double vx = keep * p.vx[i] + ct * fx, vy = keep * p.vy[i] + ct * fy, w = keep * p.omega[i] + cr * mz;
             const double dx = dt * vx - dt_step * p.vx[i], dy = dt * vy - dt_step * p.vy[i];
             p.x[i] += dx;
@@ -318,7 +310,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         if (r.cycles % s.check_every == 0) {
             if (platen) wall_stiffness = platen_stiffness();
             for (std::size_t k = 0; k < sides; ++k) side_stiffness[k] = side_wall_stiffness(k);
-            const double mean_contact = mean_contact_force(world);
+            const double mean_contact = world.mean_contact_force();
             const double mean_unbalanced = t.free > 0.0 ? t.unbalanced / t.free : 0.0;
             r.ratio = mean_contact > 0.0 ? mean_unbalanced / mean_contact : (mean_unbalanced > 0.0 ? 1.0 : 0.0);
             r.platen_error = platen_error();

@@ -183,6 +183,10 @@ public:
     /// Mean unbalanced force / mean contact force (PFC "average ratio"); +inf if particles are
     /// pushed (gravity) but no contact carries force, 0 if nothing is loaded at all.
     double unbalanced_force_ratio() const;
+    /// Mean of sqrt(fn^2 + fs^2) over the contacts carrying force (those for_each_contact shows, in
+    /// its order, so the same bits), 0 when none does [N]: the denominator of FIRE's convergence ratio.
+    /// Without for_each_contact's geometry, which cost 6 % of a physical-time creep run.
+    double mean_contact_force() const;
     /// Which contacts for_each_contact shows: those carrying force, or also the bonds that carry none
     /// (yet: the initial network before the first step).
     enum class ContactsShown { loaded, loaded_and_bonds };

@@ -108,6 +108,21 @@ double BasicWorld<Models>::unbalanced_force_ratio() const {
 }
 
 template <class Models>
+double BasicWorld<Models>::mean_contact_force() const {
+    double sum = 0.0, count = 0.0;
+    auto add = [&](auto, const auto& t) {
+        for (const auto& s : t.state) {
+            if (s.fn == 0.0 && s.fs == 0.0) continue;
+            sum += std::sqrt(s.fn * s.fn + s.fs * s.fs);  // not hypot: no overflow risk, and hypot is slow
+            count += 1.0;
+        }
+    };
+    for_each_table(ball_tables_, add);
+    for_each_table(wall_tables_, add);
+    return count > 0.0 ? sum / count : 0.0;
+}
+
+template <class Models>
 void BasicWorld<Models>::for_each_contact(const std::function<void(const ContactView&)>& f, ContactsShown shown) const {
     for_each_table(ball_tables_, [&](auto model, const auto& t) {
         using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
