@@ -211,7 +211,7 @@ void bind_world(py::module_& m) {
         .def_property_readonly("step_count", &World::step_count)
         .def("timestep", &World::timestep, "The timestep of the next step [s] (searches contacts first when needed).")
         .def_property_readonly("critical_timestep", &World::critical_timestep, "[s]")
-        .def_property("threads", &World::threads, &World::set_threads, "OpenMP threads; results are identical for any count")
+        .def_property("threads", &World::threads, &World::set_threads, "OpenMP threads of the next step (set N > 0 for exactly N, 0 for auto: chosen by measurement as the run goes); results are identical for any count")
         .def("step", [](World& w) { py::gil_scoped_release release; w.step(); }, "One step.")
         .def("run", &run_steps, py::arg("steps"), py::arg("every") = 0, py::arg("callback") = py::none(),
              "Runs `steps` steps; every `every` steps calls callback(world). Ctrl-C raises KeyboardInterrupt at a\n"

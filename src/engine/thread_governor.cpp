@@ -76,10 +76,14 @@ void ThreadGovernor::close_window(double now) {
         probing_ = false;
         return;
     }
-    // Exploiting the chosen count: probe again at once when its rate collapsed (another process took
-    // a core), else when its windows are used up.
-    if (rate < kDropRatio * chosen_rate_) {
-        exploit_windows_ = kFirstExploitWindows;
+    // Exploiting the chosen count: probe again at once when its rate collapsed below the rate it was
+    // chosen on AND below another count's last rate (another process took a core); a phase of the run
+    // whose steps cost more slows every count alike, and is not a reason to probe. Else probe when the
+    // windows are used up.
+    bool below_another = false;
+    for (std::size_t k = 0; k < candidates_.size(); ++k)
+        if (k != chosen_ && rate < rate_[k]) below_another = true;
+    if (rate < kDropRatio * chosen_rate_ && below_another) {
         start_probes();
     } else if (--windows_left_ <= 0) {
         start_probes();

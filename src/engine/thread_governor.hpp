@@ -7,7 +7,7 @@
 //
 // The governor measures the step rate (steps per wall-clock second) of each candidate count (the
 // maximum, its halves, ..., 1) over windows of about 0.2 s, runs the fastest, and probes the others
-// again after a while (sooner when the rate of the chosen count drops). Results never depend on the
+// again after a while (sooner when the chosen count's rate drops below theirs). Results never depend on the
 // thread count (every parallel loop writes disjoint data, docs/dev/architecture.md), so this changes
 // only the speed.
 
@@ -38,7 +38,8 @@ public:
     static constexpr int kFirstExploitWindows = 8;  ///< windows on the chosen count before probing again
     static constexpr int kMaxExploitWindows = 64;   ///< ... doubled each time the same count wins, up to this
     static constexpr double kSwitchMargin = 1.05;   ///< another count must be this much faster to switch
-    static constexpr double kDropRatio = 0.7;       ///< re-probe at once when the rate falls below this x the rate chosen on
+    static constexpr double kDropRatio = 0.7;       ///< re-probe at once when the rate falls below this x the rate
+                                                    ///< chosen on, and below another count's last rate
 
 private:
     void close_window(double now);

@@ -77,6 +77,23 @@ TEST(ThreadGovernor, WhenAnotherProcessStartsItMovesToOneThreadWithinASecond) {
     EXPECT_EQ(g.threads(), 2);
 }
 
+TEST(ThreadGovernor, APhaseOfCostlierStepsOnAnIdleMachineDoesNotMakeItProbe) {
+    ThreadGovernor g(2);
+    // At t = 30 s the run enters a phase whose steps cost 1.6x more, on every count (a solver phase,
+    // not another process): 2 threads stay faster than 1 thread's last rate, so no probe is due to it.
+    auto rate = [](int threads, double t) {
+        const double r = threads == 2 ? 9000.0 : 5000.0;
+        return t < 30.0 ? r : r / 1.6;
+    };
+    run_governed(g, 0.0, 30.0, rate);
+    const std::uint64_t one_before = g.steps_per_candidate()[1];
+    run_governed(g, 30.0, 30.0, rate);
+    const double one_during = static_cast<double>(g.steps_per_candidate()[1] - one_before);
+    EXPECT_EQ(g.threads(), 2);
+    // At most the scheduled probes: one 0.2 s window per 64 windows (12.8 s), so at most 3 in 30 s.
+    EXPECT_LE(one_during, 3.0 * 0.21 * 5000.0 / 1.6);
+}
+
 TEST(ThreadGovernor, NearlyEqualRatesDoNotMakeItSwitchBackAndForth) {
     ThreadGovernor g(2);
     auto rate = [](int threads, double) { return threads == 2 ? 5100.0 : 5000.0; };  // within the 5 % margin
