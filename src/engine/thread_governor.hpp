@@ -62,4 +62,18 @@ private:
     double last_clock_ = 0.0;
 };
 
+/// A World's governor: a copy of a World continues what its governor has learnt, but assigning
+/// another World over one keeps the governor it had (the physical-time solver restores a backup after
+/// a rejected trial: that rewinds the world, not the machine; a rewound governor would return to the
+/// probe it was in when the backup was taken, trial after trial).
+struct ThreadGovernorSlot {
+    ThreadGovernor governor;
+    ThreadGovernorSlot() = default;
+    ThreadGovernorSlot(const ThreadGovernorSlot&) = default;
+    ThreadGovernorSlot(ThreadGovernorSlot&&) = default;
+    ThreadGovernorSlot& operator=(const ThreadGovernorSlot&) { return *this; }
+    ThreadGovernorSlot& operator=(ThreadGovernorSlot&&) noexcept { return *this; }
+    ~ThreadGovernorSlot() = default;
+};
+
 }  // namespace creepdem

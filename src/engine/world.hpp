@@ -175,7 +175,7 @@ public:
     void set_threads(int threads);
     /// Whether the thread count is chosen by measurement (threads = 0), and how.
     bool threads_auto() const { return settings_.threads <= 0; }
-    const ThreadGovernor& thread_governor() const { return governor_; }
+    const ThreadGovernor& thread_governor() const { return governor_.governor; }
     std::size_t contact_count() const;        ///< all contacts in the tables (touching or within skin)
     std::size_t active_contact_count() const; ///< contacts carrying force (overlap > 0 or bonded)
     std::uint64_t search_count() const { return searches_; }
@@ -244,7 +244,7 @@ private:
 
     WorldSettings settings_;
     int threads_ = 1;
-    ThreadGovernor governor_;  // chooses threads_ when settings_.threads = 0
+    ThreadGovernorSlot governor_;  // chooses threads_ when settings_.threads = 0; kept by assignment
     ParticleStore p_;
     std::vector<Wall> walls_;
     Tables ball_tables_, wall_tables_;

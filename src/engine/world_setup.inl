@@ -18,8 +18,8 @@ void BasicWorld<Models>::set_threads(int threads) {
     if (threads > 0) {
         threads_ = threads;
     } else {
-        governor_ = ThreadGovernor(omp_get_max_threads());
-        threads_ = governor_.threads();
+        governor_.governor = ThreadGovernor(omp_get_max_threads());
+        threads_ = governor_.governor.threads();
     }
 }
 

@@ -310,6 +310,8 @@ void BasicWorld<Models>::update_walls() {
 
 template <class Models>
 void BasicWorld<Models>::step() {
+    // The governor's count (after an assignment of another World, threads_ is that World's).
+    if (threads_auto()) threads_ = governor_.governor.threads();
     if (needs_search_) search_contacts();
     compute_forces();
     integrate();
@@ -320,9 +322,9 @@ void BasicWorld<Models>::step() {
     if (std::max(2.0 * max_disp_, max_disp_ + wall_move_) >= skin_) needs_search_ = true;
     time_ += dt_;
     ++steps_;
-    if (threads_auto() && governor_.wants_clock()) {
+    if (threads_auto() && governor_.governor.wants_clock()) {
         const auto now = std::chrono::steady_clock::now().time_since_epoch();
-        threads_ = governor_.step_done(std::chrono::duration<double>(now).count());
+        governor_.governor.step_done(std::chrono::duration<double>(now).count());
     }
 }
 

@@ -123,6 +123,23 @@ TEST(ThreadGovernor, ASmallWorldReadsTheClockAboutOncePerMillisecondNotEveryStep
     EXPECT_EQ(steps, g.steps_per_candidate()[0] + g.steps_per_candidate()[1]);
 }
 
+TEST(ThreadGovernor, AWorldAssignedOverAnotherKeepsItsGovernorAndACopyContinuesIt) {
+    // The physical-time solver restores a backup World after a rejected trial (world = backup): the
+    // governor must not rewind with it, or it returns to the probe it was in when the backup was made.
+    ThreadGovernorSlot running;
+    running.governor = ThreadGovernor(2);
+    auto rate = [](int threads, double) { return threads == 2 ? 9000.0 : 5000.0; };
+    const ThreadGovernorSlot backup = running;  // taken early, during the first probe round
+    run_governed(running.governor, 0.0, 10.0, rate);
+    const std::uint64_t steps = running.governor.steps_per_candidate()[0];
+    ASSERT_GT(steps, 0u);
+    running = backup;  // the restore
+    EXPECT_EQ(running.governor.steps_per_candidate()[0], steps);
+    const ThreadGovernorSlot copy = running;  // a new World from this one continues what it learnt
+    EXPECT_EQ(copy.governor.steps_per_candidate()[0], steps);
+    EXPECT_EQ(copy.governor.threads(), 2);
+}
+
 TEST(ThreadGovernor, OneCandidateNeverAsksForTheClock) {
     ThreadGovernor g(1);
     for (int k = 0; k < 1000; ++k) EXPECT_FALSE(g.wants_clock());
