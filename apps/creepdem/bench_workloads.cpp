@@ -159,8 +159,7 @@ std::unique_ptr<RockWorld> make_bench_rock(BenchWorkload w, std::size_t grains, 
     return rock;
 }
 
-ResidentMemory resident_memory() {
-    ResidentMemory m;
+std::size_t resident_bytes() {
     std::ifstream in("/proc/self/status");
     std::string line;
     while (std::getline(in, line)) {
@@ -168,10 +167,9 @@ ResidentMemory resident_memory() {
         std::string key;
         std::size_t kb = 0;
         s >> key >> kb;
-        if (key == "VmRSS:") m.now = kb * 1024;
-        if (key == "VmHWM:") m.peak = kb * 1024;
+        if (key == "VmRSS:") return kb * 1024;
     }
-    return m;
+    return 0;
 }
 
 }  // namespace creepdem::cli

@@ -30,10 +30,7 @@ const char* bench_workload_name(BenchWorkload w);
 std::unique_ptr<RockWorld> make_bench_rock(BenchWorkload w, std::size_t grains, std::uint64_t seed, int threads,
                                            const std::filesystem::path& cache_dir);
 
-/// Resident memory of this process now and at its peak [bytes] (/proc/self/status VmRSS, VmHWM; 0 if unknown).
-struct ResidentMemory {
-    std::size_t now = 0, peak = 0;
-};
-ResidentMemory resident_memory();
+/// Resident memory of this process now [bytes] (/proc/self/status VmRSS; 0 if unknown).
+std::size_t resident_bytes();
 
 }  // namespace creepdem::cli

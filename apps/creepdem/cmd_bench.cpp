@@ -74,7 +74,7 @@ BenchRow measure(World& world, std::size_t grains, int threads, const BenchOptio
     row.seconds = time_steps(world, row.steps);
     row.searches = world.search_count() - searches0;
     row.cracks = world.crack_counts().total() - cracks0;
-    row.resident_bytes = resident_memory().now;
+    row.resident_bytes = resident_bytes();
     return row;
 }
 
@@ -159,7 +159,7 @@ void register_bench(CLI::App& app, Action& action) {
     CLI::App* cmd = app.add_subcommand(
         "bench",
         "Time World::step() per size and thread count (bench/README.md). Workloads: dense = a jammed linear assembly "
-        "at rest in four walls; bonded = a genesis specimen of the paper's kind, parallel bonds installed, two platens "
+        "at rest in four walls; bonded = a compacted specimen of the paper's kind (overlaps removed), parallel bonds installed, two platens "
         "loading at 0.5 /s, detection live, bonds breakable; creep = the same with the Burgers contacts of the paper's "
         "creep test. Prints particle-steps/s, contact-updates/s, ns per particle-step and resident bytes per grain.");
     cmd->add_option("--workload", options->workload, "dense, bonded or creep")->capture_default_str();

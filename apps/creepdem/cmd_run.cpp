@@ -24,7 +24,7 @@ struct RunningOptions {
 };
 
 void add_running_options(CLI::App* cmd, RunningOptions& o) {
-    cmd->add_option("--threads", o.threads, "OpenMP threads (default: [simulation].threads; 0 = auto: up to all cores, chosen by measurement)")
+    cmd->add_option("--threads", o.threads, "OpenMP threads, exactly this many (default: [simulation].threads, whose default 0 = auto: up to all cores, chosen by measurement)")
         ->check(whole_number(1, 1024));
     cmd->add_flag("--quiet", o.quiet, "No progress output");
     cmd->add_option("--checkpoint-every", o.checkpoint_every,

@@ -29,10 +29,7 @@ int ThreadGovernor::step_done(double now) {
         last_clock_ = window_start_ = now;
         window_steps_ = 0;
         chosen_ = current_;
-        probing_ = true;
-        probe_queue_.clear();
-        for (std::size_t k = 0; k < candidates_.size(); ++k)
-            if (k != chosen_) probe_queue_.push_back(k);
+        queue_probes();
         return threads();
     }
     // Read the clock about every millisecond: halve the stride when reads come rarer than every 4 ms.
@@ -44,12 +41,16 @@ int ThreadGovernor::step_done(double now) {
     return threads();
 }
 
-void ThreadGovernor::start_probes() {
-    // The window just closed measured the chosen count: the round measures the others, one window each.
+void ThreadGovernor::queue_probes() {
     probe_queue_.clear();
     for (std::size_t k = 0; k < candidates_.size(); ++k)
         if (k != chosen_) probe_queue_.push_back(k);
     probing_ = true;
+}
+
+void ThreadGovernor::start_probes() {
+    // The window just closed measured the chosen count: the round measures the others, one window each.
+    queue_probes();
     current_ = probe_queue_.front();
     probe_queue_.erase(probe_queue_.begin());
 }

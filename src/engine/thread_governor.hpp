@@ -43,7 +43,8 @@ public:
 
 private:
     void close_window(double now);
-    void start_probes();
+    void queue_probes();  // a probe round over every candidate but the chosen one
+    void start_probes();  // ... begun now, with the first of them
 
     std::vector<int> candidates_;
     std::vector<double> rate_;          // last measured steps/s per candidate (0 = not measured)
