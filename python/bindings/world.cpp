@@ -121,6 +121,7 @@ py::dict crack_columns(const World& w) {
     d["id2"] = column([](const Crack& c) { return c.id2; });
     d["stress"] = column([](const Crack& c) { return c.stress; });
     d["strength"] = column([](const Crack& c) { return c.strength; });
+    d["normal_stress"] = column([](const Crack& c) { return c.normal_stress; });
     d["length"] = column([](const Crack& c) { return c.length; });
     return d;
 }
@@ -226,10 +227,14 @@ void bind_world(py::module_& m) {
              "[Pa]; burgers: normal_force [N], normal_kelvin, normal_dashpot [m], ... (docs/python.md lists them).")
         .def("cracks", &crack_columns,
              "The crack log as numpy columns (cracks.csv): step, time [s], x, y [m], angle_deg, shear (1) or tension (0),\n"
-             "id1, id2, stress, strength [Pa], length [m].")
+             "id1, id2, stress, strength, normal_stress (the bond's average normal stress at failure, tension > 0) [Pa],\n"
+             "length [m].")
         .def("crack_counts", [](const World& w) {
             const auto c = w.crack_counts();
-            return py::dict(py::arg("tension") = c.tension, py::arg("shear") = c.shear, py::arg("total") = c.total());
+            return py::dict(py::arg("tension") = c.tension, py::arg("shear") = c.shear, py::arg("total") = c.total(),
+                            py::arg("under_tension") = c.under_tension(),
+                            py::arg("under_compression") = c.under_compression(),
+                            py::arg("shear_under_tension") = c.shear_under_tension);
         })
         .def("energy", [](const World& w) {
             const EnergyBalance e = w.energy();

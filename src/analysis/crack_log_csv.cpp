@@ -2,6 +2,7 @@
 
 #include <array>
 #include <charconv>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -15,8 +16,12 @@ namespace creepdem::analysis {
 
 namespace {
 
-constexpr std::array<std::string_view, 12> kColumns = {"step", "time",   "x",     "y",        "angle_deg", "type",
-                                                       "id1",  "id2",    "stress", "strength", "length",   "model"};
+constexpr std::array<std::string_view, 13> kColumns = {"step",   "time",     "x",             "y",      "angle_deg",
+                                                       "type",   "id1",      "id2",           "stress", "strength",
+                                                       "normal_stress", "length", "model"};
+// The log before normal_stress was logged (2026-12-17); its cracks read back with normal_stress NaN.
+constexpr std::array<std::string_view, 12> kColumnsBefore = {"step", "time",   "x",     "y",        "angle_deg", "type",
+                                                             "id1",  "id2",    "stress", "strength", "length",   "model"};
 
 template <class T>
 T parse_field(std::string_view field, const std::string& where, std::string_view column, const char* expected) {
@@ -34,6 +39,7 @@ std::vector<Crack> read_cracks_csv(const std::filesystem::path& csv) {
     const std::string text = read_text_file(csv);
     std::vector<Crack> cracks;
     std::size_t line_no = 0, pos = 0;
+    bool with_normal_stress = true;
     while (pos < text.size()) {
         const std::size_t eol = text.find('\n', pos);
         std::string_view line(text.data() + pos, (eol == std::string::npos ? text.size() : eol) - pos);
@@ -51,18 +57,21 @@ std::vector<Crack> read_cracks_csv(const std::filesystem::path& csv) {
         }
         const std::string where = fmt::format("{}:{}", csv.string(), line_no);
         if (line_no == 1) {
-            bool same = n == kColumns.size();
-            for (std::size_t k = 0; same && k < n; ++k) same = f[k] == kColumns[k];
-            if (!same) {
+            auto is_header = [&](const auto& columns) {
+                bool same = n == columns.size();
+                for (std::size_t k = 0; same && k < n; ++k) same = f[k] == columns[k];
+                return same;
+            };
+            with_normal_stress = !is_header(kColumnsBefore);
+            if (with_normal_stress && !is_header(kColumns)) {
                 throw InputError(fmt::format("{}: not a crack log: expected the header '{}', got '{}'", where,
                                              fmt::join(kColumns, ","), line));
             }
             continue;
         }
         if (line.empty()) continue;
-        if (n != kColumns.size()) {
-            throw InputError(fmt::format("{}: expected {} fields, got {}", where, kColumns.size(), n));
-        }
+        const std::size_t fields = with_normal_stress ? kColumns.size() : kColumnsBefore.size();
+        if (n != fields) throw InputError(fmt::format("{}: expected {} fields, got {}", where, fields, n));
         Crack c;
         c.step = parse_field<std::uint64_t>(f[0], where, kColumns[0], "a step number");
         c.time = parse_field<double>(f[1], where, kColumns[1], "a number");
@@ -76,7 +85,13 @@ std::vector<Crack> read_cracks_csv(const std::filesystem::path& csv) {
         c.id2 = parse_field<std::uint32_t>(f[7], where, kColumns[7], "a grain id");
         c.stress = parse_field<double>(f[8], where, kColumns[8], "a number");
         c.strength = parse_field<double>(f[9], where, kColumns[9], "a number");
-        c.length = parse_field<double>(f[10], where, kColumns[10], "a number");
+        if (with_normal_stress) {
+            c.normal_stress = parse_field<double>(f[10], where, kColumns[10], "a number");
+            c.length = parse_field<double>(f[11], where, kColumns[11], "a number");
+        } else {
+            c.normal_stress = std::numeric_limits<double>::quiet_NaN();
+            c.length = parse_field<double>(f[10], where, kColumnsBefore[10], "a number");
+        }
         cracks.push_back(c);
     }
     if (line_no == 0) throw InputError(fmt::format("{}: empty file, expected the crack log header", csv.string()));

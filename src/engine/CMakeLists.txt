@@ -4,6 +4,7 @@ target_sources(creepdem_engine PRIVATE
   fire.cpp
   thread_governor.cpp
   world.cpp
+  models/bond_failure.cpp
   models/burgers.cpp
   models/linear.cpp
   models/parallel_bond.cpp

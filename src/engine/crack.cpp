@@ -26,12 +26,12 @@ double crack_angle_deg(double nx, double ny) {
 }
 
 std::string cracks_csv(std::span<const Crack> cracks) {
-    std::string out = "step,time,x,y,angle_deg,type,id1,id2,stress,strength,length,model\n";
+    std::string out = "step,time,x,y,angle_deg,type,id1,id2,stress,strength,normal_stress,length,model\n";
     auto it = std::back_inserter(out);
     for (const Crack& c : cracks) {
         // {} gives the shortest representation that round-trips (fmt, like std::to_chars).
-        fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{},{}\n", c.step, c.time, c.x, c.y, c.angle_deg,
-                       to_string(c.type), c.id1, c.id2, c.stress, c.strength, c.length, c.model);
+        fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{},{},{}\n", c.step, c.time, c.x, c.y, c.angle_deg,
+                       to_string(c.type), c.id1, c.id2, c.stress, c.strength, c.normal_stress, c.length, c.model);
     }
     return out;
 }

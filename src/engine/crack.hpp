@@ -27,7 +27,10 @@ std::string_view to_string(CrackType type);
 struct CrackReport {
     CrackType type = CrackType::Tension;
     double stress = 0.0;    ///< sigma (tension, tension > 0) or tau (shear) at the bond periphery at failure [Pa]
-    double strength = 0.0;  ///< the strength it reached: sigma_c, or c + sigma_n tan(phi) [Pa]
+    double strength = 0.0;  ///< the strength it reached: sigma_c, or the shear strength tau_c [Pa]
+    /// The bond's average normal stress -F_n/A at failure, tension > 0 [Pa]: its sign is the second
+    /// classification of a crack (a shear crack under tension sits beyond the Mohr-Coulomb apex).
+    double normal_stress = 0.0;
     double length = 0.0;    ///< crack length = bond diameter 2 R_bar (2D, per unit thickness) [m]
 };
 
@@ -44,23 +47,42 @@ struct Crack {
     std::uint32_t id1 = 0, id2 = 0;  ///< user ids (ParticleStore::id) of the two grains, body 1 and body 2
     double stress = 0.0;             ///< see CrackReport [Pa]
     double strength = 0.0;           ///< see CrackReport [Pa]
+    double normal_stress = 0.0;      ///< see CrackReport [Pa], tension > 0
     double length = 0.0;             ///< see CrackReport [m]
     std::string_view model;          ///< name of the contact model (static storage)
 
     friend bool operator==(const Crack&, const Crack&) = default;
 };
 
+/// Cracks counted by the criterion that broke them (tension, shear) and, within each, by the sign of the
+/// bond's average normal stress at failure ("under tension": > 0; zero and compression count as
+/// "under compression").
 struct CrackCounts {
     std::size_t tension = 0;
     std::size_t shear = 0;
+    std::size_t tension_under_tension = 0;  ///< tension cracks whose bond was in average tension
+    std::size_t shear_under_tension = 0;    ///< shear cracks whose bond was in average tension
     std::size_t total() const { return tension + shear; }
+    std::size_t under_tension() const { return tension_under_tension + shear_under_tension; }
+    std::size_t under_compression() const { return total() - under_tension(); }
+    /// Books one crack.
+    void add(CrackType type, double normal_stress) {
+        const bool pulled = normal_stress > 0.0;
+        if (type == CrackType::Tension) {
+            ++tension;
+            tension_under_tension += pulled;
+        } else {
+            ++shear;
+            shear_under_tension += pulled;
+        }
+    }
 };
 
 /// Crack line angle [deg, 0 <= a < 180] for a contact normal (nx, ny) (see Crack::angle_deg).
 double crack_angle_deg(double nx, double ny);
 
 /// cracks.csv: a header line and one row per crack, in log order. Columns:
-/// step,time,x,y,angle_deg,type,id1,id2,stress,strength,length,model (SI units; numbers in the
+/// step,time,x,y,angle_deg,type,id1,id2,stress,strength,normal_stress,length,model (SI units; numbers in the
 /// shortest form that reads back to the same double).
 std::string cracks_csv(std::span<const Crack> cracks);
 

@@ -36,11 +36,11 @@ void BasicWorld<Models>::log_cracks(ContactTable<M>& table) {
         c.id2 = p_.id[j];
         c.stress = r.stress;
         c.strength = r.strength;
+        c.normal_stress = r.normal_stress;
         c.length = r.length;
         c.model = M::name;
         cracks_.push_back(c);
-        if (r.type == CrackType::Tension) ++crack_counts_.tension;
-        else ++crack_counts_.shear;
+        crack_counts_.add(r.type, r.normal_stress);
     }
 }
 

@@ -89,10 +89,9 @@ int run_brazilian(const Scenario& sc, const Specimen& rectangle, const RecorderO
                               {"indirect_tensile_strength_method", "2 F / (pi D t), F the peak platen force"},
                               {"displacement_at_peak_m", ramp.strain_at_peak * rock.h0},
                               {"cracks_at_peak", ramp.cracks_at_peak},
-                              {"cracks_tension", counts.tension},
-                              {"cracks_shear", counts.shear},
                               {"strain_rate_per_s", p.strain_rate},
                               {"warnings", warnings}};
+    add_crack_counts(results, counts);
     results["crack_pattern"] = analysis::analyse_run_cracks(world, sc.flaws, test.history(), ramp.first_row + 1, true,
                                                             options.dir, sc.name + ": crack orientations");
     for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

@@ -98,9 +98,8 @@ private:
                                   {"creep_contacts", rock_.creep_contacts},
                                   {"creep_group_grains", rock_.group2_grains},
                                   {"relaxation_steps", relax_steps_},
-                                  {"stages", stage_json},
-                                  {"cracks_tension", counts.tension},
-                                  {"cracks_shear", counts.shear}};
+                                  {"stages", stage_json}};
+        add_crack_counts(results, counts);
         if (p_.confining_stress > 0.0) {
             results["confining_stress_Pa"] = p_.confining_stress;
             results["consolidation_steps"] = consolidation_steps_;

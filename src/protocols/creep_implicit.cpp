@@ -127,9 +127,8 @@ private:
                                    total_cycles > 0 ? explicit_cycles / static_cast<double>(total_cycles) : 0.0},
                                   {"real_time_explicit_cycles", total_duration_ / creep_->explicit_timestep()},
                                   {"stages", stage_json},
-                                  {"events", creep_->events()},
-                                  {"cracks_tension", counts.tension},
-                                  {"cracks_shear", counts.shear}};
+                                  {"events", creep_->events()}};
+        add_crack_counts(results, counts);
         if (p_.confining_stress > 0.0) {
             results["confining_stress_Pa"] = p_.confining_stress;
             results["consolidation_steps"] = consolidation_steps_;

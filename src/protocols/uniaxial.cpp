@@ -209,11 +209,10 @@ UniaxialReport report_uniaxial(LabTest& test, const Scenario& sc, const RelaxRes
         {"flaw_removed_grains", rock.flaw_removed_grains},
         {"flaw_joint_contacts", rock.flaw_joint_contacts},
         {"cracks_at_peak", r.cracks_at_peak},
-        {"cracks_tension", counts.tension},
-        {"cracks_shear", counts.shear},
         {"strain_rate_per_s", strain_rate},
         {"max_platen_imbalance_pre_peak", worst_imbalance},
         {"warnings", warnings}};
+    add_crack_counts(results, counts);
     // Clusters, orientations, wing cracks at the flaw tips (docs/crack-pattern.md); rows from `first` on.
     results["crack_pattern"] =
         analysis::analyse_run_cracks(world, sc.flaws, h, first, true, test.options().dir, sc.name + ": crack orientations");

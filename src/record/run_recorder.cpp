@@ -180,7 +180,11 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
                      {"boundary_work", json_number(e.boundary_work)}};
     s["results"] = results;
     s["outputs"] = {{"history", "history.csv"}, {"history_rows", history_.num_rows()}, {"cracks", "cracks.csv"}};
-    s["cracks"] = {{"tension", world.crack_counts().tension}, {"shear", world.crack_counts().shear}};
+    const CrackCounts cracks = world.crack_counts();
+    s["cracks"] = {{"tension", cracks.tension},
+                   {"shear", cracks.shear},
+                   {"under_tension", cracks.under_tension()},
+                   {"under_compression", cracks.under_compression()}};
     if (options_.vtk) {
         s["outputs"]["vtk_series"] = {"particles.pvd", "contacts.pvd", "walls.pvd", "cracks.pvd"};
         s["outputs"]["vtk_snapshots"] = snapshots_;
@@ -201,6 +205,15 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
         s["outputs"]["final_state"] = "final_state.bin";
     }
     write_json_atomically(options_.dir / "summary.json", s);
+}
+
+void add_crack_counts(nlohmann::json& results, const CrackCounts& c) {
+    results["cracks_tension"] = c.tension;
+    results["cracks_shear"] = c.shear;
+    results["cracks_under_tension"] = c.under_tension();
+    results["cracks_under_compression"] = c.under_compression();
+    results["tension_cracks_under_compression"] = c.tension - c.tension_under_tension;
+    results["shear_cracks_under_tension"] = c.shear_under_tension;
 }
 
 }  // namespace creepdem

@@ -82,4 +82,10 @@ private:
     bool overflowed_ = false;
 };
 
+/// The crack counts of a summary's "results": by criterion (cracks_tension, cracks_shear), by the sign of
+/// the bond's normal stress at failure (cracks_under_tension, cracks_under_compression), and the two
+/// crossings (tension cracks under compression: bending; shear cracks under tension: beyond the
+/// Mohr-Coulomb apex, docs/models/parallel-bond.md).
+void add_crack_counts(nlohmann::json& results, const CrackCounts& counts);
+
 }  // namespace creepdem

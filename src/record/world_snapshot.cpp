@@ -94,7 +94,7 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
         // Every crack so far, one point each at its contact point (a ParaView time series shows them
         // accumulate): type 1 = tension, 2 = shear (engine/crack.hpp).
         const auto& cracks = world.cracks();
-        std::vector<double> x, y, time, step, angle, length, stress, strength;
+        std::vector<double> x, y, time, step, angle, length, stress, strength, normal_stress;
         std::vector<std::int32_t> type;
         for (const Crack& c : cracks) {
             x.push_back(c.x);
@@ -105,6 +105,7 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
             length.push_back(c.length);
             stress.push_back(c.stress);
             strength.push_back(c.strength);
+            normal_stress.push_back(c.normal_stress);
             type.push_back(static_cast<std::int32_t>(c.type));
         }
         ParticleSnapshot snap{x, y, {}};
@@ -115,6 +116,7 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
         snap.fields.push_back({"length", 1, length});
         snap.fields.push_back({"stress", 1, stress});
         snap.fields.push_back({"strength", 1, strength});
+        snap.fields.push_back({"normal_stress", 1, normal_stress});  // tension > 0: the second classification
         write_particles_vtp(dir / files.cracks, snap);
     }
     return files;

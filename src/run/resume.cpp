@@ -35,6 +35,7 @@ std::uint64_t checkpoint_layout() {
     add("ModelSpec", sizeof(ModelSpec));
     add("WorldSettings", sizeof(WorldSettings));
     add("Crack", sizeof(Crack));
+    add("CrackCounts", sizeof(CrackCounts));
     add("ForceSlot", sizeof(ForceSlot));
     add("ContactPair", sizeof(ContactPair));
     add("Vec2", sizeof(Vec2));

@@ -239,7 +239,7 @@ TEST_F(ComposeCli, CrackPatternAgainFromTheRunFilesReproducesTheRunsOwn) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("missing: not a run directory"), std::string::npos) << r.err;
     fs::copy(dir("full"), dir("bad_log"), fs::copy_options::recursive);
-    std::ofstream(dir("bad_log") / "cracks.csv", std::ios::app) << "1,0,abc,0,0,tension,1,2,0,0,0,parallel_bond\n";
+    std::ofstream(dir("bad_log") / "cracks.csv", std::ios::app) << "1,0,abc,0,0,tension,1,2,0,0,0,0,parallel_bond\n";
     r = creepdem("crack-pattern " + dir("bad_log").string(), scratch_->path());
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("column 'x': expected a number, got 'abc'"), std::string::npos) << r.err;

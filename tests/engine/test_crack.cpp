@@ -32,16 +32,32 @@ TEST(Crack, CsvHasAHeaderAndOneRoundTrippingRowPerCrack) {
     std::vector<Crack> cracks(2);
     cracks[0] = {.step = 12, .time = 1.2e-6, .x = 0.001, .y = -2.5e-4, .angle_deg = 120.0,
                  .type = CrackType::Tension, .id1 = 3, .id2 = 7, .stress = 3.0000001e7, .strength = 3e7,
-                 .length = 8e-4, .model = "parallel_bond"};
+                 .normal_stress = -1.5e6, .length = 8e-4, .model = "parallel_bond"};
     cracks[1] = cracks[0];
     cracks[1].type = CrackType::Shear;
     cracks[1].x = 0.1 + 0.2;  // 0.30000000000000004: needs 17 digits to round-trip
     const std::string csv = cracks_csv(cracks);
     EXPECT_EQ(csv,
-              "step,time,x,y,angle_deg,type,id1,id2,stress,strength,length,model\n"
-              "12,1.2e-06,0.001,-0.00025,120,tension,3,7,30000001,30000000,0.0008,parallel_bond\n"
-              "12,1.2e-06,0.30000000000000004,-0.00025,120,shear,3,7,30000001,30000000,0.0008,parallel_bond\n");
-    EXPECT_EQ(cracks_csv({}), "step,time,x,y,angle_deg,type,id1,id2,stress,strength,length,model\n");
+              "step,time,x,y,angle_deg,type,id1,id2,stress,strength,normal_stress,length,model\n"
+              "12,1.2e-06,0.001,-0.00025,120,tension,3,7,30000001,30000000,-1500000,0.0008,parallel_bond\n"
+              "12,1.2e-06,0.30000000000000004,-0.00025,120,shear,3,7,30000001,30000000,-1500000,0.0008,parallel_bond\n");
+    EXPECT_EQ(cracks_csv({}), "step,time,x,y,angle_deg,type,id1,id2,stress,strength,normal_stress,length,model\n");
+}
+
+TEST(Crack, CountsSplitEachCriterionByTheSignOfTheNormalStress) {
+    CrackCounts c;
+    c.add(CrackType::Tension, 31e6);  // pulled apart
+    c.add(CrackType::Tension, -2e6);  // bent while pressed: tension at the periphery only
+    c.add(CrackType::Shear, 19e6);    // beyond the Mohr-Coulomb apex
+    c.add(CrackType::Shear, -5e6);
+    c.add(CrackType::Shear, 0.0);     // zero counts as compression
+    EXPECT_EQ(c.tension, 2u);
+    EXPECT_EQ(c.shear, 3u);
+    EXPECT_EQ(c.total(), 5u);
+    EXPECT_EQ(c.tension_under_tension, 1u);
+    EXPECT_EQ(c.shear_under_tension, 1u);
+    EXPECT_EQ(c.under_tension(), 2u);
+    EXPECT_EQ(c.under_compression(), 3u);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
@@ -224,6 +225,93 @@ TEST(ParallelBondModel, MohrCoulombApexBelowTheTensileStrengthGivesShearCracksIn
     EXPECT_EQ(r.stress, 0.0);
     EXPECT_LE(r.strength, 0.0);
     EXPECT_GT(r.strength, -kn_bar * delta * std::tan(std::numbers::pi / 6));  // within one step of the apex
+    EXPECT_GT(r.normal_stress, apex);  // a shear crack under tension: the second classification tells
+}
+
+TEST(ParallelBondModel, EachShearStrengthLawMeetsItsClosedFormUnderCompressionAndTension) {
+    // bond_failure.hpp ShearStrengthLaw: a bond pre-loaded to an average normal stress sigma_n
+    // (compression > 0) in one step, then sheared in equal steps, breaks in shear at
+    //     pfc             tau_c = c + sigma_n tan(phi)
+    //     tension_cutoff  tau_c = c + max(sigma_n, 0) tan(phi)
+    //     as_printed      tau_c = c - sigma_n tan(phi)
+    // at +-5 MPa (below sigma_c = 30 MPa and the PFC apex 19 MPa, so tension never breaks it first).
+    // The crack carries the normal stress it broke under, tension > 0.
+    const double tan_phi = std::tan(std::numbers::pi / 6), c = 11e6;
+    struct Case {
+        ShearStrengthLaw law;
+        double sigma_n, tau_c;
+    };
+    for (const Case& k : {Case{ShearStrengthLaw::Pfc, 5e6, c + 5e6 * tan_phi},
+                          Case{ShearStrengthLaw::Pfc, -5e6, c - 5e6 * tan_phi},
+                          Case{ShearStrengthLaw::TensionCutoff, 5e6, c + 5e6 * tan_phi},
+                          Case{ShearStrengthLaw::TensionCutoff, -5e6, c},
+                          Case{ShearStrengthLaw::AsPrinted, 5e6, c - 5e6 * tan_phi},
+                          Case{ShearStrengthLaw::AsPrinted, -5e6, c + 5e6 * tan_phi}}) {
+        SCOPED_TRACE(fmt::format("{} at sigma_n = {} MPa", to_string(k.law), k.sigma_n / 1e6));
+        PB::Params p = table7();
+        p.shear_strength_law = k.law;
+        auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+        const double kn_bar = s.kn_area / s.area, ks_bar = s.ks_area / s.area;
+        PB::update(s, kin(k.sigma_n > 0 ? 1e-6 : -1e-6, k.sigma_n / kn_bar, 0.0, 0.0), 1.0);
+        ASSERT_TRUE(s.bonded);
+        EXPECT_NEAR(s.bond_fn / s.area, k.sigma_n, 1e-9 * std::abs(k.sigma_n));
+        const double dus = k.tau_c / (ks_bar * 200.5);  // tau_c reached in the 201st shear step
+        int n = 1;
+        for (; n <= 400 && s.bonded; ++n) PB::update(s, kin(k.sigma_n > 0 ? 1e-6 : -1e-6, 0.0, dus, 0.0), 1.0);
+        EXPECT_EQ(n - 1, 201);
+        const CrackReport r = PB::take_crack(s);
+        EXPECT_EQ(r.type, CrackType::Shear);
+        EXPECT_NEAR(r.strength, k.tau_c, 1e-9 * k.tau_c);
+        EXPECT_NEAR(r.normal_stress, -k.sigma_n, 1e-9 * std::abs(k.sigma_n));
+    }
+}
+
+TEST(ParallelBondModel, UnderTheTensionCutoffABondPulledApartBreaksInTensionAtSigmaC) {
+    // The pull-out of the apex test below, with tension no longer lowering the shear strength: the bond
+    // holds past 19 MPa and breaks in tension at sigma_c = 30 MPa, under tension.
+    PB::Params p = table7();
+    p.shear_strength_law = ShearStrengthLaw::TensionCutoff;
+    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    const double kn_bar = s.kn_area / s.area;
+    const double delta = 30e6 / (kn_bar * 100.5);
+    EXPECT_EQ(steps_to_break(s, kin(-1e-6, -delta, 0.0, 0.0), 1000), 101);
+    const CrackReport r = PB::take_crack(s);
+    EXPECT_EQ(r.type, CrackType::Tension);
+    EXPECT_EQ(r.strength, 30e6);
+    EXPECT_EQ(r.normal_stress, r.stress);  // no moment: the peripheral stress is the average one
+    EXPECT_GE(r.normal_stress, 30e6);
+}
+
+TEST(ParallelBondModel, AsPrintedACompressedBondBreaksInShearAtTheMirroredApex) {
+    // The law as the paper prints it, sigma tension-positive: compression lowers the shear strength, to 0
+    // at sigma_n = c/tan(phi) = 19.05 MPa, so a bond pressed straight together (tau = 0) breaks in
+    // shear there, under compression.
+    PB::Params p = table7();
+    p.shear_strength_law = ShearStrengthLaw::AsPrinted;
+    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    const double kn_bar = s.kn_area / s.area;
+    const double apex = 11e6 / std::tan(std::numbers::pi / 6);
+    const double delta = apex / (kn_bar * 100.5);
+    EXPECT_EQ(steps_to_break(s, kin(1e-6, delta, 0.0, 0.0), 1000), 101);
+    const CrackReport r = PB::take_crack(s);
+    EXPECT_EQ(r.type, CrackType::Shear);
+    EXPECT_EQ(r.stress, 0.0);
+    EXPECT_LE(r.strength, 0.0);
+    EXPECT_LT(r.normal_stress, -apex);
+}
+
+TEST(ParallelBondModel, TheShearStrengthLawIsReadByName) {
+    for (const auto& [name, law] : {std::pair{"pfc", ShearStrengthLaw::Pfc},
+                                    std::pair{"tension_cutoff", ShearStrengthLaw::TensionCutoff},
+                                    std::pair{"as_printed", ShearStrengthLaw::AsPrinted}}) {
+        ShearStrengthLaw read = ShearStrengthLaw::Pfc;
+        EXPECT_TRUE(parse_shear_strength_law(name, read));
+        EXPECT_EQ(read, law);
+        EXPECT_EQ(to_string(law), name);
+    }
+    ShearStrengthLaw read = ShearStrengthLaw::TensionCutoff;
+    EXPECT_FALSE(parse_shear_strength_law("mohr_coulomb", read));
+    EXPECT_EQ(read, ShearStrengthLaw::TensionCutoff);  // left as it was
 }
 
 TEST(ParallelBondModel, TensionIsCheckedBeforeShear) {
@@ -372,6 +460,7 @@ tensile_strength_sd = 3e6
 cohesion = 11e6
 cohesion_sd = 1e6
 friction_angle_deg = 30
+shear_strength_law = "tension_cutoff"
 strength_seed = 7
 )");
     EXPECT_EQ(p.linear.effective_modulus, 1.45e9);
@@ -386,12 +475,14 @@ strength_seed = 7
     EXPECT_EQ(p.cohesion_sd, 1e6);
     EXPECT_EQ(p.friction_angle_deg, 30.0);
     EXPECT_EQ(p.strength_seed, 7u);
-    // Defaults: lambda = 1, beta = 1, phi = 0, no scatter.
+    EXPECT_EQ(p.shear_strength_law, ShearStrengthLaw::TensionCutoff);
+    // Defaults: lambda = 1, beta = 1, phi = 0, no scatter, PFC's shear-strength law.
     const PB::Params d = read_toml("effective_modulus = 1e9\nbond_effective_modulus = 1e9\ntensile_strength = 1e6\ncohesion = 1e6\n");
     EXPECT_EQ(d.radius_multiplier, 1.0);
     EXPECT_EQ(d.moment_contribution, 1.0);
     EXPECT_EQ(d.friction_angle_deg, 0.0);
     EXPECT_EQ(d.tensile_strength_sd, 0.0);
+    EXPECT_EQ(d.shear_strength_law, ShearStrengthLaw::Pfc);
     auto fails_with = [](const std::string& text, const char* word) {
         try {
             read_toml(text);
@@ -406,6 +497,7 @@ strength_seed = 7
     fails_with(ok + "tensile_strength = -1e6\ncohesion = 1e6\n", "tensile_strength");
     fails_with(ok + "tensile_strength = 1e6\ncohesion = 1e6\ntensile_strength_sdev = 1\n", "tensile_strength_sdev");
     fails_with("effective_modulus = 1e9\ntensile_strength = 1e6\ncohesion = 1e6\n", "bond_effective_modulus");
+    fails_with(ok + "tensile_strength = 1e6\ncohesion = 1e6\nshear_strength_law = \"coulomb\"\n", "shear_strength_law");
 }
 
 }  // namespace

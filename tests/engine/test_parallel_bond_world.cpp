@@ -106,8 +106,10 @@ TEST(ParallelBondWorld, PulledApartItBreaksInTensionWhenSigmaReachesSigmaC) {
     EXPECT_LT(f_break - 30e6 * s0.area, df);
     EXPECT_NEAR(f_break, 1001 * df, 1e-9 * f_break);
     EXPECT_EQ(c.strength, 30e6);
+    EXPECT_EQ(c.normal_stress, c.stress);  // pulled straight: the average normal stress is the peripheral one
     EXPECT_EQ(pair.world.crack_counts().tension, 1u);
     EXPECT_EQ(pair.world.crack_counts().shear, 0u);
+    EXPECT_EQ(pair.world.crack_counts().under_tension(), 1u);
     // The released bond energy is booked as fracture energy.
     EXPECT_NEAR(pair.world.energy().fracture, f_break * f_break / (2 * s0.kn_area), 1e-9 * pair.world.energy().fracture);
     EXPECT_EQ(pair.world.energy().strain, 0.0);
@@ -151,6 +153,9 @@ TEST(ParallelBondWorld, ShearedUnderNormalLoadItBreaksInShearAtCPlusSigmaNTanPhi
     EXPECT_GE(c.stress, c.strength);
     EXPECT_LT(c.stress - c.strength, ks_bar * v * kDt);  // one step's shear stress increment
     EXPECT_EQ(pair.world.crack_counts().shear, 1u);
+    EXPECT_NEAR(c.normal_stress, -sigma_n, 1e-9 * sigma_n);  // broken under compression
+    EXPECT_EQ(pair.world.crack_counts().under_compression(), 1u);
+    EXPECT_EQ(pair.world.crack_counts().shear_under_tension, 0u);
     // Still in compression after the break: the linear part alone, shear force at the Coulomb cap.
     for (int n = 0; n < 20; ++n, ++k) pair.step(kAtRest, circle(k));
     const PB::State& s = pair.bond();

@@ -78,4 +78,5 @@ def test_vtk_files_open_in_vtk_with_the_documented_arrays(tmp_path, specimen_dir
         assert points[i, 0] == float(row["x"]) and points[i, 1] == float(row["y"])
         assert k["type"][i] == (1 if row["type"] == "tension" else 2)
         assert k["time"][i] == float(row["time"])
+        assert k["normal_stress"][i] == float(row["normal_stress"])
     assert read(cracks[0]).GetNumberOfPoints() == 0

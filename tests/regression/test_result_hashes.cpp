@@ -114,7 +114,7 @@ vtk = false
         EXPECT_EQ(run_scenario(parse_scenario(text(dir, threads), "settle_hash.toml"), o), 0);
         hash[threads - 1] = result_hash(dir);
     }
-    expect_recorded(hash[0], hash[1], "fb8a503c29944646");
+    expect_recorded(hash[0], hash[1], "25cd8924f4230892");
 }
 
 TEST(ResultHash, UniaxialWithAClosedFlaw) {
@@ -128,7 +128,7 @@ TEST(ResultHash, UniaxialWithAClosedFlaw) {
                              fmt::format("[[flaws]]\ncentre = [{}, {}]\nlength = 0.004\nangle_deg = 45\n",
                                          0.5 * (sp.x_min + sp.x_max), 0.5 * (sp.y_min + sp.y_max));
     expect_recorded(run_on_specimen(run_uniaxial, text, "uniaxial", 1), run_on_specimen(run_uniaxial, text, "uniaxial", 2),
-                    "fec2598c7410bd08");
+                    "fb9bbd15b4812b16");
 }
 
 TEST(ResultHash, CreepExplicit) {
@@ -137,7 +137,7 @@ TEST(ResultHash, CreepExplicit) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 8e6]\nduration = 21600.0\n"
                              "time_scale = 1e7\n[output]\nhistory_every = 500\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_explicit", 1), run_on_specimen(run_creep, text, "creep_explicit", 2),
-                    "5fc9a4579fba77c0");
+                    "6b08d08a2f5d753c");
 }
 
 TEST(ResultHash, CreepInPhysicalTime) {
@@ -146,7 +146,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "5beb8846fda07f6a");
+                    "6855ea196e118917");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -155,7 +155,7 @@ TEST(ResultHash, TriaxialAtAConfiningStress) {
                              "[protocol]\nkind = \"uniaxial\"\nstrain_rate = 2.0\nmax_strain = 0.006\nconfining_stress = 2e6\n"
                              "[output]\nhistory_every = 100\nvtk = false\n";
     expect_recorded(run_on_specimen(run_uniaxial, text, "triaxial", 1), run_on_specimen(run_uniaxial, text, "triaxial", 2),
-                    "d41bb93825a5639c");
+                    "3c7291f74b3c7a9f");
 }
 
 TEST(ResultHash, Brazilian) {
@@ -164,7 +164,7 @@ TEST(ResultHash, Brazilian) {
                        "[protocol]\nkind = \"brazilian\"\nstrain_rate = 2.0\n[output]\nhistory_every = 100\nvtk = false\n";
     text.replace(text.find("friction = 0.0"), 14, "friction = 0.5");  // the platens' (ball_wall) friction
     expect_recorded(run_on_specimen(run_brazilian, text, "brazilian", 1), run_on_specimen(run_brazilian, text, "brazilian", 2),
-                    "7c6d839444015a3e");
+                    "833101ea70768adc");
 }
 
 TEST(ResultHash, ConfinedCreepInPhysicalTime) {
@@ -174,7 +174,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "0d1de298872be2ec");
+                    "f232275a5a0119e9");
 }
 
 }  // namespace

@@ -5,15 +5,45 @@
 // "Linear Parallel Bond Model" and "Smooth-Joint Model"; docs/theory/contact-models.md §3-4.
 //
 // Stresses are those at the bond periphery, tension > 0: sigma against the tensile strength sigma_c,
-// tau against the shear strength tau_c = c + sigma_n tan(phi) (sigma_n compression > 0).
+// tau against the shear strength tau_c of the chosen law (ShearStrengthLaw; PFC's: tau_c = c + sigma_n
+// tan(phi), sigma_n the average normal stress, compression > 0).
 
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <string_view>
 
 #include "engine/crack.hpp"
 
 namespace creepdem {
+
+/// The readings of the bonded shear-strength law "tau = c + sigma tan(phi)" (docs/models/parallel-bond.md,
+/// "Shear-strength law"). sigma_n is the bond's average normal stress F_n/A, compression > 0.
+enum class ShearStrengthLaw : std::uint8_t {
+    Pfc = 0,            ///< tau_c = c + sigma_n tan(phi): tension lowers it, to 0 at -sigma_n = c/tan(phi) (PFC manual)
+    TensionCutoff = 1,  ///< tau_c = c + max(sigma_n, 0) tan(phi): compression raises it, tension leaves c
+    AsPrinted = 2,      ///< tau_c = c - sigma_n tan(phi): the paper's sigma read tension-positive, as printed
+};
+
+/// The scenario names of the laws: "pfc", "tension_cutoff", "as_printed".
+std::string_view to_string(ShearStrengthLaw law);
+/// The law named `name`; false when no law has that name.
+bool parse_shear_strength_law(std::string_view name, ShearStrengthLaw& law);
+
+class TableReader;
+/// Reads the optional key `shear_strength_law` (default "pfc") of a bonded model's table.
+ShearStrengthLaw read_shear_strength_law(TableReader& table);
+
+/// The shear strength tau_c [Pa] of a bond with cohesion c [Pa], average normal stress sigma_n [Pa]
+/// (compression > 0) and friction tan(phi) [-], under `law`.
+inline double bond_shear_strength(double cohesion, double sigma_n, double tan_phi, ShearStrengthLaw law) {
+    switch (law) {
+        case ShearStrengthLaw::TensionCutoff: return cohesion + std::max(sigma_n, 0.0) * tan_phi;
+        case ShearStrengthLaw::AsPrinted: return cohesion - sigma_n * tan_phi;
+        case ShearStrengthLaw::Pfc: break;
+    }
+    return cohesion + sigma_n * tan_phi;
+}
 
 /// The outcome of a strength test: which mode broke the bond (none: CrackType{}), with the stress it
 /// reached and the strength it met.
@@ -53,14 +83,17 @@ inline BondCheck nearer_failure_mode(double sigma, double sigma_c, double tau, d
 struct BondFailure {
     double fracture_energy = 0.0;    ///< bond strain energy released when it broke [J]
     double stress = 0.0;             ///< sigma or tau at failure [Pa]
-    double strength = 0.0;           ///< sigma_c or c + sigma_n tan(phi) at failure [Pa]
+    double strength = 0.0;           ///< sigma_c or tau_c at failure [Pa]
+    double normal_stress = 0.0;      ///< the bond's average normal stress -F_n/A at failure, tension > 0 [Pa]
     std::uint8_t pending_crack = 0;  ///< CrackType of a break not yet logged; 0 = none
 
-    /// Records a break for the crack log (the caller books the fracture energy).
-    void record(const BondCheck& c) {
+    /// Records a break for the crack log (the caller books the fracture energy). `normal_stress`:
+    /// -F_n/A before the bond lets go, tension > 0 [Pa].
+    void record(const BondCheck& c, double normal_stress_at_failure) {
         pending_crack = static_cast<std::uint8_t>(c.type);
         stress = c.stress;
         strength = c.strength;
+        normal_stress = normal_stress_at_failure;
     }
     bool crack_pending() const { return pending_crack != 0; }
     /// The report of the pending break, and the flag cleared. `bond_radius` R_bar [m]: the crack length
@@ -68,7 +101,7 @@ struct BondFailure {
     CrackReport take_crack(double bond_radius) {
         const auto type = static_cast<CrackType>(pending_crack);
         pending_crack = 0;
-        return {type, stress, strength, 2.0 * bond_radius};
+        return {type, stress, strength, normal_stress, 2.0 * bond_radius};
     }
 };
 

@@ -60,6 +60,7 @@ ParallelBondModel::State ParallelBondModel::create(const Params& p, const Contac
     s.cohesion = p.cohesion;
     s.tan_friction = std::tan(p.friction_angle_deg * std::numbers::pi / 180.0);
     s.moment_contribution = p.moment_contribution;
+    s.shear_law = p.shear_strength_law;
     return s;
 }
 
@@ -109,6 +110,7 @@ ParallelBondModel::Params ParallelBondModel::read(TableReader& t) {
     p.cohesion = t.number("cohesion", Range::positive());
     p.cohesion_sd = t.number_or("cohesion_sd", 0.0, Range::non_negative());
     p.friction_angle_deg = t.number_or("friction_angle_deg", 0.0, {0.0, 90.0, false, true});
+    p.shear_strength_law = read_shear_strength_law(t);
     p.strength_seed = static_cast<std::uint64_t>(
         t.integer_or("strength_seed", 0, 0, std::numeric_limits<std::int64_t>::max()));
     if (const std::string problem = validate(p); !problem.empty()) t.fail("model", problem);

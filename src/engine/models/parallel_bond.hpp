@@ -17,7 +17,9 @@
 //     sigma = -F_bar_n/A + beta |M_bar| R_bar / I,    tau = |F_bar_s| / A
 // Failure (docs/theory/contact-models.md §3), checked after the increment, in this order:
 //     sigma >= sigma_c                                -> tension crack
-//     tau   >= c + sigma_n tan(phi), sigma_n = F_bar_n/A (compression > 0)   -> shear crack
+//     tau   >= tau_c(c, sigma_n, phi), sigma_n = F_bar_n/A (compression > 0)   -> shear crack
+// with tau_c = c + sigma_n tan(phi) under PFC's law (the default; the other readings of the paper's law:
+// bond_failure.hpp ShearStrengthLaw, docs/models/parallel-bond.md "Shear-strength law").
 // A broken bond loses its force and moment in the same step; the contact carries on as the linear
 // frictional model (no tension, Coulomb cap) and no longer persists beyond the search range.
 //
@@ -60,6 +62,7 @@ struct ParallelBondModel {
         double cohesion = 0.0;                ///< c, mean [Pa], > 0 (+inf = never breaks in shear)
         double cohesion_sd = 0.0;             ///< standard deviation of c [Pa], >= 0
         double friction_angle_deg = 0.0;      ///< phi_bar [deg], [0, 90)
+        ShearStrengthLaw shear_strength_law = ShearStrengthLaw::Pfc;  ///< how sigma_n enters tau_c
         std::uint64_t strength_seed = 0;      ///< seed of the per-contact strength draws [-]
     };
 
@@ -83,6 +86,7 @@ struct ParallelBondModel {
         double moment_contribution = 1.0;  ///< beta_bar [-]
         BondFailure failure;               ///< fracture energy and the break not yet logged
         bool bonded = false;
+        ShearStrengthLaw shear_law = ShearStrengthLaw::Pfc;  ///< Params::shear_strength_law
     };
 
     /// Per-contact strengths drawn for one bond.
@@ -168,7 +172,11 @@ struct ParallelBondModel {
         return -s.bond_fn / s.area + s.moment_contribution * std::abs(s.bond_moment) * s.radius / s.inertia;
     }
     static double shear_stress(const State& s) { return std::abs(s.bond_fs) / s.area; }
-    static double shear_strength(const State& s) { return s.cohesion + (s.bond_fn / s.area) * s.tan_friction; }
+    static double shear_strength(const State& s) {
+        return bond_shear_strength(s.cohesion, s.bond_fn / s.area, s.tan_friction, s.shear_law);
+    }
+    /// The average normal stress -F_bar_n/A, tension > 0 [Pa] (logged with each crack).
+    static double normal_stress(const State& s) { return -s.bond_fn / s.area; }
 
     /// How close the bond is to breaking (bond_failure.hpp), >= 1 exactly when update() breaks it;
     /// -inf for no bond.
@@ -180,7 +188,8 @@ struct ParallelBondModel {
     /// solver); logged like any break.
     static void force_break(State& s) {
         if (!s.bonded) return;
-        s.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)));
+        s.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)),
+                         normal_stress(s));
         release_bond(s);
         s.fn = s.linear.fn;
         s.fs = s.linear.fs;
@@ -209,8 +218,8 @@ inline ContactForce ParallelBondModel::update(State& s, const ContactKinematics&
                 return std::pair{shear_stress(s), shear_strength(s)};
             });
             if (check.broke()) {
+                s.failure.record(check, normal_stress(s));
                 release_bond(s);
-                s.failure.record(check);
             }
         }
     }

@@ -33,6 +33,7 @@ SmoothJointModel::State SmoothJointModel::create(const Params& p, const ContactG
     s.tensile_strength = p.tensile_strength;
     s.cohesion = p.cohesion;
     s.tan_friction = std::tan(p.friction_angle_deg * kDegree);
+    s.shear_law = p.shear_strength_law;
     // Joint plane at angle a from +x: normal (-sin a, cos a); turned towards body 2 at the first update.
     s.jx = -std::sin(p.joint_angle_deg * kDegree);
     s.jy = std::cos(p.joint_angle_deg * kDegree);
@@ -49,7 +50,8 @@ SmoothJointModel::State SmoothJointModel::create_bonded(const Params& p, const C
 
 void SmoothJointModel::force_break(State& s) {
     if (!s.bonded) return;
-    s.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)));
+    s.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)),
+                     tensile_stress(s));
     const double before = strain_energy(s, 0.0);
     s.bonded = false;
     if (s.overlap <= 0.0) {  // as update(): an open unbonded joint carries nothing
@@ -80,6 +82,7 @@ SmoothJointModel::Params SmoothJointModel::read(TableReader& t) {
     p.tensile_strength = t.number_or("tensile_strength", 0.0, Range::non_negative());
     p.cohesion = t.number_or("cohesion", 0.0, Range::non_negative());
     p.friction_angle_deg = t.number_or("friction_angle_deg", 0.0, {0.0, 90.0, false, true});
+    p.shear_strength_law = read_shear_strength_law(t);
     p.joint_angle_deg = t.number_or("joint_angle_deg", 0.0, Range::closed(-360.0, 360.0));
     if (const std::string problem = validate(p); !problem.empty()) t.fail("model", problem);
     return p;

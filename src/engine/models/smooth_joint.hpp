@@ -70,6 +70,7 @@ struct SmoothJointModel {
         double tensile_strength = 0.0;    ///< sigma_c [Pa]; 0 = unbonded joint (with cohesion 0)
         double cohesion = 0.0;            ///< c [Pa]; > 0 together with tensile_strength
         double friction_angle_deg = 0.0;  ///< phi of the bonded shear strength [deg], [0, 90)
+        ShearStrengthLaw shear_strength_law = ShearStrengthLaw::Pfc;  ///< how sigma_n enters tau_c
         double joint_angle_deg = 0.0;     ///< joint plane from +x, counter-clockwise [deg] (flaws set it)
     };
 
@@ -98,6 +99,7 @@ struct SmoothJointModel {
         bool closed_at_start = false;   ///< trial step: closed when it began (keeps its history through openings)
         bool oriented = false;          ///< n_j turned towards body 2 (first update done)
         bool bonded = false;
+        ShearStrengthLaw shear_law = ShearStrengthLaw::Pfc;  ///< Params::shear_strength_law
     };
 
     static Params read(TableReader& table);
@@ -152,7 +154,9 @@ struct SmoothJointModel {
     /// Peripheral stresses of the joint's current force [Pa]: sigma tension > 0, tau, and tau_c.
     static double tensile_stress(const State& s) { return -s.joint_fn / s.area; }
     static double shear_stress(const State& s) { return (s.joint_fs < 0.0 ? -s.joint_fs : s.joint_fs) / s.area; }
-    static double shear_strength(const State& s) { return s.cohesion + (s.joint_fn / s.area) * s.tan_friction; }
+    static double shear_strength(const State& s) {
+        return bond_shear_strength(s.cohesion, s.joint_fn / s.area, s.tan_friction, s.shear_law);
+    }
     /// How close a bonded joint is to breaking (bond_failure.hpp), >= 1 exactly when update() breaks
     /// it; -inf when unbonded.
     static double failure_ratio(const State& s) {
@@ -207,12 +211,13 @@ inline ContactForce SmoothJointModel::update(State& s, const ContactKinematics& 
     bool broke_now = false;
     if (s.bonded && k.bonds_may_break) {
         const BondCheck check = check_bond_strength(-fn / s.area, s.tensile_strength, [&] {
-            return std::pair{(fs < 0.0 ? -fs : fs) / s.area, s.cohesion + (fn / s.area) * s.tan_friction};
+            return std::pair{(fs < 0.0 ? -fs : fs) / s.area,
+                             bond_shear_strength(s.cohesion, fn / s.area, s.tan_friction, s.shear_law)};
         });
         if (check.broke()) {
             broke_now = true;
             s.bonded = false;
-            s.failure.record(check);
+            s.failure.record(check, -fn / s.area);
             s.failure.fracture_energy += fn * fn / (2.0 * s.kn_area) + fs * fs / (2.0 * s.ks_area);  // minus what stays, below
             s.fs_start = fs_old;  // a trial's return mapping starts at the break (this cycle's dU_s follows)
             s.dus_step = s.slip_step = 0.0;
