@@ -79,7 +79,7 @@ private:
         const HistoryTable& h = test_.history();
         nlohmann::json stage_json = nlohmann::json::array();
         for (const CreepStageRecord& st : stages_) {
-            StageAnalysis an = analyse_creep_stage(h, st, p_.rate_window);
+            StageAnalysis an = analyse_creep_stage(h, st, p_.rate_window, true);
             // The stage the run stopped in by creep failure (a sustained strain-rate runaway or the failure
             // strain, tested during the run over > 3 rate windows) is in the accelerated phase, whatever the
             // end of the windowed rate, which the stop truncates, shows.

@@ -90,7 +90,7 @@ private:
         nlohmann::json stage_json = nlohmann::json::array();
         std::vector<CreepStageRecord> records;
         for (const PhysicalTimeHoldResult& st : stages_) {
-            nlohmann::json j = creep_stage_json(hist, st.record, analyse_creep_stage(hist, st.record, 2));
+            nlohmann::json j = creep_stage_json(hist, st.record, analyse_creep_stage(hist, st.record, 2, false));
             j["creep_steps"] = st.steps;
             j["rejected_steps"] = st.rejected;
             j["events"] = st.events;

@@ -23,21 +23,27 @@ std::string_view stop_reason_text(CreepStop stop) {
     return "creep failure";
 }
 
-StageAnalysis analyse_creep_stage(const HistoryTable& history, const CreepStageRecord& st, std::size_t window) {
+StageAnalysis analyse_creep_stage(const HistoryTable& history, const CreepStageRecord& st, std::size_t window,
+                                  bool load_step_overshoots) {
     const std::size_t a = st.first_row, n = st.last_row - st.first_row + 1;
     StageAnalysisOptions options;
     options.window = window;
+    options.load_step_overshoots = load_step_overshoots;
     return analyse_stage(history.column("physical_time").subspan(a, n), history.column("axial_strain").subspan(a, n),
                          st.held_row - a, options);
 }
 
 nlohmann::json creep_stage_json(const HistoryTable& history, const CreepStageRecord& st, const StageAnalysis& an) {
+    const auto t = history.column("physical_time");
+    const std::size_t settled = st.first_row + an.settled_index;
     return {{"stage", st.index},
             {"stress_Pa", st.stress},
             {"duration_s", st.duration},
             {"start_time_s", st.start_time},
             {"strain_at_end", history.column("axial_strain")[st.last_row]},
             {"instantaneous_strain", an.instantaneous_strain},
+            // physical time from the first sample at the target stress to where the load step settled
+            {"settle_time_s", settled < t.size() ? t[settled] - t[st.held_row] : 0.0},
             {"creep_strain", an.creep_strain},
             {"min_strain_rate_per_s", an.min_strain_rate},
             {"cracks_formed", st.cracks_after - st.cracks_before},

@@ -91,7 +91,8 @@ void serialize(Archive& a, CreepOutcome& o) {
 std::string_view stop_reason_text(CreepStop stop);
 
 /// The stage's analysis from the history (physical_time, axial_strain) between its rows.
-StageAnalysis analyse_creep_stage(const HistoryTable& history, const CreepStageRecord& st, std::size_t window);
+StageAnalysis analyse_creep_stage(const HistoryTable& history, const CreepStageRecord& st, std::size_t window,
+                                  bool load_step_overshoots);
 
 /// The summary.json entry both solvers write for a stage; each adds its own fields.
 nlohmann::json creep_stage_json(const HistoryTable& history, const CreepStageRecord& st, const StageAnalysis& an);

@@ -36,12 +36,28 @@ std::vector<double> windowed_rate(std::span<const double> t, std::span<const dou
     return rate;
 }
 
+std::size_t settled_index(std::span<const double> e, std::size_t held, std::size_t window) {
+    const std::size_t n = e.size();
+    if (held + 1 >= n) return held;
+    const std::size_t peak_end = std::min(n - 1, held + 2 * window + 1), search_end = std::min(n - 1, held + 4 * window + 2);
+    std::size_t peak = held;  // the first maximum from the held sample on
+    while (peak < peak_end && e[peak + 1] >= e[peak]) ++peak;
+    if (peak >= peak_end) return held;  // still rising: creep, no overshoot
+    std::size_t low = peak;             // the minimum after it
+    while (low < search_end && e[low + 1] < e[low]) ++low;
+    const double rise = e[peak] - e[held], drop = e[peak] - e[low];
+    // A fall of at least half the rise, and above 1e-4 of the step's strain (not sampling noise).
+    return drop >= 0.5 * rise && drop > 1e-4 * std::abs(e[held] - e[0]) ? low : held;
+}
+
 StageAnalysis analyse_stage(std::span<const double> t, std::span<const double> e, std::size_t held,
                             const StageAnalysisOptions& o) {
     StageAnalysis r;
     const std::size_t n = t.size();
     if (n == 0) return r;
     held = std::min(held, n - 1);
+    if (o.load_step_overshoots) held = settled_index(e, held, o.window);
+    r.settled_index = held;
     r.instantaneous_strain = e[held] - e[0];
     r.creep_strain = e[n - 1] - e[held];
     const auto ts = t.subspan(held), es = e.subspan(held);

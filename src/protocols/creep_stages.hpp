@@ -27,7 +27,8 @@ struct StagePhases {
 };
 
 struct StageAnalysis {
-    double instantaneous_strain = 0.0;   ///< [-]
+    std::size_t settled_index = 0;       ///< where the instantaneous part ends (settled_index())
+    double instantaneous_strain = 0.0;   ///< strain at settled_index minus the stage's first [-]
     double creep_strain = 0.0;           ///< [-]
     double min_strain_rate = 0.0;        ///< [1/s] (in the time unit of `t`)
     double final_strain_rate = 0.0;      ///< [1/s]
@@ -39,12 +40,25 @@ struct StageAnalysisOptions {
     double decay = 2.0;           ///< attenuated if the rate falls by this factor
     double steady_band = 0.5;     ///< relative band around the median rate for "steady"
     double accel = 3.0;           ///< accelerated if the end rate > accel x the minimum and rising
+    /// The load step may overshoot (explicit protocol: a servo with inertia), so the instantaneous part
+    /// ends where it has settled (settled_index); false: at the held sample (a quasi-static load step).
+    bool load_step_overshoots = true;
 };
 
 /// Windowed strain rate at every sample (least-squares slope over [k - w, k + w]).
 std::vector<double> windowed_rate(std::span<const double> t, std::span<const double> strain, std::size_t window);
 
-/// `held_index`: first sample at which the stage's target is held (instantaneous part ends).
+/// Where the load step of a creep stage has settled: `held_index` (the first sample at which the target
+/// stress is held), unless the strain overshoots there and falls back, as it does behind a servo that
+/// reaches the stress while the specimen still moves. Then it is the first minimum after the overshoot.
+/// An overshoot is the first maximum from `held_index` on, within 2 window + 1 samples, from which the
+/// strain falls by at least half of its rise since `held_index` and by more than 1e-4 of the step's
+/// strain (sampling noise is not one); the search for the minimum ends 4 window + 2 samples after
+/// `held_index`. `strain` starts at the stage's first sample. docs/creep.md, "Instantaneous strain".
+std::size_t settled_index(std::span<const double> strain, std::size_t held_index, std::size_t window);
+
+/// `held_index`: first sample at which the stage's target is held; the instantaneous part ends where
+/// the load step has settled (settled_index), the creep part is the rest.
 StageAnalysis analyse_stage(std::span<const double> t, std::span<const double> strain, std::size_t held_index,
                             const StageAnalysisOptions& options = {});
 

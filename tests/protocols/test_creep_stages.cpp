@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include "protocols/creep_stages.hpp"
@@ -64,6 +65,42 @@ TEST(CreepStages, TertiaryCreepIsAccelerated) {
     const auto a = analyse_stage(r.t, r.e, 1);
     EXPECT_TRUE(a.phases.accelerated);
     EXPECT_GT(a.final_strain_rate, 3.0 * a.min_strain_rate);
+}
+
+TEST(CreepStages, AServoOvershootIsInstantaneousStrainNotNegativeCreep) {
+    // A load step whose servo reaches the stress while the specimen still moves: the strain overshoots its
+    // elastic value e_eq by a and comes back, a damped oscillation of period P = 4 s decaying on P/8
+    // (strong damping, as local damping 0.7): e = e_eq + a exp(-8t/P) cos(2 pi t/P) from the held sample.
+    // Its first minimum is at t = (P/2pi)(pi - atan(4/pi)) = 0.355 P, undershooting by
+    // a exp(-2.84) |cos(2.23)| = 0.035 a. Without creep (a bond-only specimen) the stage's creep must
+    // therefore be that small rebound, not the -a of reading the strain inside the overshoot.
+    const double e_eq = 1e-3, a = 2e-5, P = 4.0;
+    auto overshoot = [&](double t) { return a * std::exp(-t / (P / 8)) * std::cos(2 * std::numbers::pi * t / P); };
+    const auto elastic = make([&](double t) { return overshoot(t); }, e_eq);
+    const auto pbm = analyse_stage(elastic.t, elastic.e, 1);
+    EXPECT_GT(pbm.settled_index, 1u);
+    EXPECT_NEAR(pbm.instantaneous_strain, e_eq, 0.04 * a);
+    EXPECT_LT(std::abs(pbm.creep_strain), 0.04 * a);
+    // With Kelvin creep on top (1e-4 (1 - exp(-t/10 s)), as fast as the decaying overshoot early on) the
+    // minimum comes earlier, where part of the overshoot is left: the creep of the stage is then within
+    // a/2 of the whole Kelvin creep, where reading inside the overshoot misses it by a.
+    auto kelvin = [](double t) { return 1e-4 * (1.0 - std::exp(-t / 10.0)); };
+    const auto bbm = make([&](double t) { return overshoot(t) + kelvin(t); }, e_eq);
+    const auto an = analyse_stage(bbm.t, bbm.e, 1);
+    EXPECT_GT(an.settled_index, 1u);
+    EXPECT_LT(std::abs(an.creep_strain - kelvin(100.0 - 0.25)), 0.5 * a);
+    EXPECT_GT(std::abs((bbm.e.back() - bbm.e[1]) - kelvin(100.0 - 0.25)), 0.99 * a);  // the held sample's reading
+}
+
+TEST(CreepStages, CreepWithSamplingNoiseHasNoOvershoot) {
+    // Monotone creep with a deterministic +-1e-9 wobble on every sample: no overshoot, so the
+    // instantaneous part ends at the held sample itself.
+    auto wobble = [](double t) { return 1e-9 * std::sin(37.0 * t); };
+    const auto r = make([&](double t) { return 1e-4 * (1.0 - std::exp(-t / 10.0)) + wobble(t); }, 1e-3);
+    EXPECT_EQ(settled_index(r.e, 1, 5), 1u);
+    const auto a = analyse_stage(r.t, r.e, 1);
+    EXPECT_EQ(a.settled_index, 1u);
+    EXPECT_NEAR(a.instantaneous_strain, 1e-3 + wobble(0.0), 1e-15);
 }
 
 }  // namespace

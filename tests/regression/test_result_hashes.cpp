@@ -137,7 +137,7 @@ TEST(ResultHash, CreepExplicit) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 8e6]\nduration = 21600.0\n"
                              "time_scale = 1e7\n[output]\nhistory_every = 500\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_explicit", 1), run_on_specimen(run_creep, text, "creep_explicit", 2),
-                    "6b08d08a2f5d753c");
+                    "9d38b0ee330ed27c");
 }
 
 TEST(ResultHash, CreepInPhysicalTime) {
@@ -146,7 +146,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "6855ea196e118917");
+                    "b73718f18d1eb2dc");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -174,7 +174,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "f232275a5a0119e9");
+                    "9f76cf353734b924");
 }
 
 }  // namespace
