@@ -110,7 +110,8 @@ private:
         results["crack_pattern"] =
             analysis::analyse_run_cracks(world_, sc_.flaws, h, 0, false, options_.dir, sc_.name + ": crack orientations");
         test_.recorder().finish(world_, "completed", results);
-        write_creep_plot(h, stages_, fmt::format("{}: multi-stage creep (time scale k = {:.3g})", sc_.name, k_), options_.dir);
+        write_creep_plot(h, stages_, fmt::format("{}: multi-stage creep (time scale k = {:.3g})", sc_.name, k_), options_.dir,
+                         p_.rate_window, true);
 
         for (const auto& s : stage_json) {
             std::fprintf(stderr, "  stage %d  %5.1f MPa: instantaneous %.4g%%, creep %.4g%%, min rate %.3g 1/s, cracks %d, %s\n",

@@ -136,7 +136,8 @@ private:
         add_creep_outcome(results, outcome_, records);
         add_measured_strength(results, p_);
         test_.recorder().finish(world_, "completed", results);
-        write_creep_plot(hist, records, fmt::format("{}: multi-stage creep in physical time (implicit)", sc_.name), options_.dir);
+        write_creep_plot(hist, records, fmt::format("{}: multi-stage creep in physical time (implicit)", sc_.name), options_.dir,
+                         2, false);
 
         for (const auto& s : stage_json) {
             std::fprintf(stderr, "  stage %d  %5.1f MPa: instantaneous %.4g%%, creep %.4g%%, cracks %d, %llu steps (%llu rejected), %llu cycles\n",

@@ -81,10 +81,16 @@ void write_stage_pictures(World& world, const RecorderOptions& options, const st
 }
 
 void write_creep_plot(const HistoryTable& history, const std::vector<CreepStageRecord>& stages, const std::string& title,
-                      const std::filesystem::path& dir) {
+                      const std::filesystem::path& dir, std::size_t window, bool load_step_overshoots) {
     std::vector<StageMarker> markers;
-    for (const auto& st : stages) markers.push_back({st.start_time, st.stress});
+    std::vector<StageCreep> creep;
+    for (const auto& st : stages) {
+        markers.push_back({st.start_time, st.stress});
+        const StageAnalysis an = analyse_creep_stage(history, st, window, load_step_overshoots);
+        creep.push_back({st.stress, st.first_row, st.first_row + an.settled_index, st.last_row});
+    }
     write_strain_time_png(history, markers, title, dir / "strain_time.png");
+    write_creep_view_pngs(history, creep, window, title, dir / "creep_strain.png", dir / "creep_rate.png");
 }
 
 void print_creep_failure(const std::string& name, const CreepFailure& f, int digits) {

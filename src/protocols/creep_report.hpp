@@ -109,9 +109,11 @@ void add_creep_outcome(nlohmann::json& results, const CreepOutcome& outcome, con
 void write_stage_pictures(World& world, const RecorderOptions& options, const std::string& name,
                           const CreepStageRecord& st, bool failed_here, double time, const PictureReference& reference);
 
-/// strain_time.png of all stages (the paper's Fig. 7).
+/// strain_time.png of all stages (the paper's Fig. 7), and the creep view: creep_strain.png and
+/// creep_rate.png, each stage from where its load step settled (analyse_creep_stage with `window` and
+/// `load_step_overshoots`, as the summary's stages).
 void write_creep_plot(const HistoryTable& history, const std::vector<CreepStageRecord>& stages, const std::string& title,
-                      const std::filesystem::path& dir);
+                      const std::filesystem::path& dir, std::size_t window, bool load_step_overshoots);
 
 /// The closing line on stderr after a creep failure; the time in hours to `digits` significant digits.
 void print_creep_failure(const std::string& name, const CreepFailure& f, int digits);

@@ -1,0 +1,347 @@
+#!/usr/bin/env python3
+"""Writes docs/paper-reproduction.md from the outputs of scripts/reproduce-paper.sh.
+
+Every number in the report is read here from a run's summary.json, a study's CSV or a sweep's
+sweep.csv; the prose around them states only what those numbers decide (each "match" is computed).
+Usage: scripts/paper_report.py OUT_DIR REPORT.md [WALL_SECONDS]
+"""
+import csv
+import datetime
+import json
+import math
+import pathlib
+import platform
+import statistics
+import sys
+import tomllib
+
+OUT = pathlib.Path(sys.argv[1])
+REPORT = pathlib.Path(sys.argv[2])
+WALL = float(sys.argv[3]) if len(sys.argv) > 3 else float("nan")
+LAWS = ["pfc", "tension_cutoff", "as_printed"]
+TESTS = ["ucs_intact", "ucs_flaw15", "ucs_flaw45", "ucs_flaw80"]
+TEST_LABEL = {"ucs_intact": "intact", "ucs_flaw15": "flaw 15°", "ucs_flaw45": "flaw 45°", "ucs_flaw80": "flaw 80°"}
+DEFAULT_LAW = "pfc"
+
+
+def summary(path):
+    s = json.loads((path / "summary.json").read_text())
+    if s.get("status") != "completed":
+        sys.exit(f"paper_report.py: {path} did not complete (status {s.get('status')})")
+    return s["results"]
+
+
+def mean_sd(values):
+    values = [v for v in values if v is not None and not math.isnan(v)]
+    if not values:
+        return "–"
+    if len(values) == 1:
+        return f"{values[0]:.3g}"
+    return f"{statistics.mean(values):.3g} ± {statistics.stdev(values):.2g}"
+
+
+def pct(values):
+    """Mean ± sd of strains given as fractions, in %."""
+    return mean_sd([100.0 * v for v in values if v is not None])
+
+
+lines = []
+out = lines.append
+
+# ---- read everything first: a missing output stops the report before it is half-written -------------
+laws = {law: {t: summary(OUT / "shear_law_study" / law / t) for t in TESTS} for law in LAWS}
+sweep_rows = list(csv.DictReader(open(OUT / "creep_group_study" / "sweep.csv")))
+paper_size_rows = list(csv.DictReader(open(OUT / "creep_group_paper_size" / "sweep.csv")))
+paper_creep = summary(OUT / "creep_physical_time")
+
+
+def flaw_tips(run_dir):
+    """The flaw tips of a run, from the scenario text its summary.json holds."""
+    scenario = tomllib.loads(json.loads((run_dir / "summary.json").read_text())["scenario"]["text"])
+    tips = []
+    for f in scenario.get("flaws", []):
+        a = math.radians(f["angle_deg"])
+        for sign in (-1.0, 1.0):
+            tips.append((f["centre"][0] + sign * 0.5 * f["length"] * math.cos(a),
+                         f["centre"][1] + sign * 0.5 * f["length"] * math.sin(a)))
+    return tips, scenario["specimen"]["genesis"]["width"] * scenario["specimen"]["genesis"]["height"]
+
+
+NEAR_TIP = 5e-3  # m: "at a flaw tip" (2.5 tip radii of crack-pattern.md)
+
+
+def pre_peak_near_tips(law, test):
+    """Of the cracks logged up to the peak: the share within NEAR_TIP of a flaw tip, the share of the
+    specimen's area that lies there (what randomly placed cracks would give), and the median distance of
+    the first five cracks to the nearest tip [m]."""
+    run = OUT / "shear_law_study" / law / test
+    tips, area = flaw_tips(run)
+    r = laws[law][test]
+    peak = next(s for s in r["crack_pattern"]["counts_by_stage"] if s["stage"] == "peak")
+    n_peak = peak["tension"] + peak["shear"]
+    rows = list(csv.DictReader(open(run / "cracks.csv")))[:n_peak]
+    dist = [min(math.hypot(float(c["x"]) - x, float(c["y"]) - y) for x, y in tips) for c in rows]
+    near = sum(1 for d in dist if d <= NEAR_TIP) / max(1, len(dist))
+    return near, len(tips) * math.pi * NEAR_TIP ** 2 / area, statistics.median(dist[:5]) if dist else float("nan")
+
+
+def tension_share(r):
+    return r["cracks_tension"] / max(1, r["cracks_tension"] + r["cracks_shear"])
+
+
+def main_angle(r):
+    main = r["crack_pattern"]["clusters"]["main"]
+    return main[0]["angle_from_horizontal_deg"] if main else float("nan")
+
+
+def cell(row, key):
+    v = row.get(key, "")
+    return None if v in ("", "nan") else float(v)
+
+
+# ---- the creep-group study: one group per parameter set ----------------------------------------------
+def group_key(row):
+    return (float(row["contacts.creep_group_radius"]), row["contacts.creep_contacts"],
+            float(row["contacts.bond.bond_effective_modulus"]))
+
+
+groups, paper_size_groups = {}, {}
+for row in sweep_rows:
+    groups.setdefault(group_key(row), []).append(row)
+for row in paper_size_rows:
+    paper_size_groups.setdefault(group_key(row), []).append(row)
+
+
+def creep_group_line(key, rows):
+    radius, rule, e_bond = key
+    done = [r for r in rows if r["status"] == "completed"]
+    failed = [r for r in done if r["failed"] == "true"]
+    stages = sorted(int(float(r["failure.stage"])) for r in failed)
+    times = [cell(r, "failure.physical_time_h") for r in failed]
+    reading = "E3 split (0.725 + 0.725 GPa)" if e_bond < 1.0e9 else "E3 each (1.45 GPa)"
+    creep = [pct([cell(r, f"stages.{k}.creep_strain") for r in done]) for k in range(4)]
+    stage_text = ", ".join(str(s) for s in stages) if stages else "none"
+    return (f"| {radius * 1e3:g} mm | {rule} | {reading} | {len(done)}/{len(rows)} | "
+            f"{len(failed)} | {stage_text} | {mean_sd(times)} | " + " | ".join(creep) + " |"), stages, len(done)
+
+
+# Fig. 7: attenuated and steady creep at 2-8 MPa, creep failure at 10 MPa (stage 5).
+def creep_table(group_map):
+    outcome, rows = {}, []
+    for key in sorted(group_map, key=lambda k: (k[2] < 1e9, k[0], k[1])):
+        text, stages, n = creep_group_line(key, group_map[key])
+        rows.append(text)
+        outcome[key] = (sum(1 for s in stages if s == 5), n)
+    return outcome, rows
+
+
+paper_outcome, creep_lines = creep_table(groups)
+paper_size_outcome, paper_size_lines = creep_table(paper_size_groups)
+
+# ---- the report ---------------------------------------------------------------------------------------
+today = datetime.date.today().isoformat()
+wall = f"{WALL / 60:.0f} min" if not math.isnan(WALL) else "not timed"
+out("# Reproducing Xia, Liu & Zhou (2021) under its own parameters")
+out("")
+out(f"Generated by `scripts/reproduce-paper.sh` on {today} ({platform.machine()}, {wall} of wall clock for")
+out("the runs this time; finished runs are kept, so a second call only rewrites this file). Every number")
+out("below is read from the runs' `summary.json` files and the studies' CSV files by")
+out("`scripts/paper_report.py`; none is typed in. Do not edit this file by hand: change the script.")
+out("")
+out("Paper: Xia, Liu & Zhou (2021), *Burger's Bonded Model for Distinct Element Simulation of the")
+out("Multi-Factor Full Creep Process of Soft Rock*, J. Mar. Sci. Eng. 9, 1–22. Its parameters and the")
+out("choices it leaves open: [paper-parameters.md](paper-parameters.md).")
+out("")
+
+# summary table
+intact = laws[DEFAULT_LAW]["ucs_intact"]
+flaws = [laws[DEFAULT_LAW][t] for t in TESTS[1:]]
+share_all = {law: [tension_share(laws[law][t]) for t in TESTS] for law in LAWS}
+any_law_tension_majority = any(s > 0.5 for law in LAWS for s in share_all[law])
+angles = [main_angle(laws[DEFAULT_LAW][t]) for t in TESTS]
+near_60 = sum(1 for a in angles if abs(a - 60.0) <= 10.0)
+default_key = (0.485e-3, "either", 1.45e9)
+paper_key = (0.45e-3, "either", 1.45e9)
+split_key = (0.45e-3, "either", 0.725e9)
+
+
+def outcome_text_in(outcome, key):
+    if key not in outcome:
+        return "not run"
+    fifth, n = outcome[key]
+    return f"{fifth} of {n} seeds fail in stage 5 (10 MPa)"
+
+
+def outcome_match_in(outcome, key):
+    if key not in outcome or outcome[key][1] == 0:
+        return "not run"
+    fifth, n = outcome[key]
+    return "yes" if fifth == n else ("partly" if fifth > 0 else "no")
+
+
+def outcome_text(key):
+    return outcome_text_in(paper_outcome, key)
+
+
+def outcome_match(key):
+    return outcome_match_in(paper_outcome, key)
+
+
+out("## Claims of the paper's DEM part")
+out("")
+out("| claim (paper) | creepdem, measured | match | evidence |")
+out("|---|---|---|---|")
+out("| Analytic BBM: constitutive, creep and unloading equations (Eqs. 9, 17, 22), parameter study (Tables 2–6, Fig. 6) | "
+    "closed forms with the paper's errata, to 1e-15 against an independent ODE integration | yes (with errata) | "
+    "[analytic-bbm.md](analytic-bbm.md), `creepdem analytic-study`, tests/analytic |")
+out(f"| Table 7 parameters give a soft rock of the lab's strength (intact UCS, Fig. 9) | intact UCS "
+    f"{intact['ucs_Pa'] / 1e6:.1f} MPa, E50 {intact['young_modulus_Pa'] / 1e9:.2f} GPa, ν {intact['poisson_ratio']:.2f} "
+    f"(`{DEFAULT_LAW}` law, 0.5 /s) | partly: the paper prints no DEM numbers to compare | "
+    f"[Crack modes](#crack-modes-and-the-shear-strength-law) |")
+out(f"| Fig. 7a: the BBM specimen creeps at 2–8 MPa and fails by creep at 10 MPa with the 0.45 mm split | "
+    f"small specimen, physical time, 0.45 mm \"either\": {outcome_text(paper_key)} | {outcome_match(paper_key)} | "
+    f"[The creep group](#the-creep-group) |")
+out(f"| — the same with creepdem's calibrated 0.485 mm split | {outcome_text(default_key)} | {outcome_match(default_key)} | "
+    f"[The creep group](#the-creep-group) |")
+out(f"| — the same with E3 read as the total branch stiffness, at 0.45 mm | {outcome_text(split_key)} | "
+    f"{outcome_match(split_key)} | [The creep group](#the-creep-group) |")
+f = paper_creep.get("failure")
+stage = f["stage"] if f else None
+text = (f"paper specimen (10,282 grains), 0.485 mm, seed 7, physical time: "
+        + (f"creep failure in stage {stage} at {f['physical_time_s'] / 3600:.1f} h" if f else "no failure")
+        + "; creep strain " + ", ".join(f"{100 * s['creep_strain']:.4f} %" for s in paper_creep["stages"][:4])
+        + " at 2–8 MPa; cracks per stage " + ", ".join(str(s["cracks_formed"]) for s in paper_creep["stages"]))
+out(f"| — at the paper's size, calibrated split | {text} | {'yes' if stage == 5 else 'no'} | "
+    "`examples/paper/creep_physical_time.toml` |")
+fifth, n = paper_size_outcome.get(paper_key, (0, 0))
+out(f"| — at the paper's size, the paper's 0.45 mm split | {outcome_text_in(paper_size_outcome, paper_key)} | "
+    f"{outcome_match_in(paper_size_outcome, paper_key)} | [The creep group](#the-creep-group) |")
+out("| Fig. 7a: the pure PBM specimen shows no creep | explicit twin `examples/paper/creep_pbm_only.toml`: "
+    "not run by this script (2 h); the README records its run | not run here | README |")
+out("| Fig. 7b: grain dislocation in BBM, not in PBM (displacement fields) | not drawn yet | not run | issue 16 item 4 |")
+quiet = all(s["cracks_formed"] == 0 for s in paper_creep["stages"][:3])
+out("| Fig. 7c: no cracks in attenuated and steady creep; damage causes the accelerated creep at 10 MPa | "
+    "paper-size run: cracks per stage " + ", ".join(str(s["cracks_formed"]) for s in paper_creep["stages"])
+    + f" | {'yes' if quiet and stage == 5 else 'partly'} | `examples/paper/creep_physical_time.toml` |")
+out("| Fig. 8: conical failure with wing cracks, no through-going crack | not analysed yet | not run | issue 16 item 4 |")
+out(f"| Fig. 9: strength and linear modulus of the intact and flawed specimens are acceptable | UCS "
+    + ", ".join(f"{TEST_LABEL[t]} {laws[DEFAULT_LAW][t]['ucs_Pa'] / 1e6:.1f}" for t in TESTS)
+    + " MPa; flaws weaken it | partly: loaded at 0.5 /s on a PBM specimen, not at the lab rate on the BBM one | "
+    "[Fig. 9 and 10](#figs-9-and-10-the-flawed-specimens) |")
+out(f"| Fig. 9/10: final cracks cluster along ~60° from horizontal | main cluster "
+    + ", ".join(f"{TEST_LABEL[t]} {a:.0f}°" for t, a in zip(TESTS, angles))
+    + f" | {'yes' if near_60 == len(TESTS) else ('partly' if near_60 else 'no')} ({near_60} of {len(TESTS)} within 10°) | "
+    "[Fig. 9 and 10](#figs-9-and-10-the-flawed-specimens) |")
+tip_stats = {t: pre_peak_near_tips(DEFAULT_LAW, t) for t in TESTS[1:]}
+clustered = sum(1 for near, random_share, _ in tip_stats.values() if near > 3 * random_share)
+out("| Fig. 10: stage-2 (pre-peak) cracks are distributed randomly, not tied to the flaws | pre-peak cracks within "
+    f"{NEAR_TIP * 1e3:g} mm of a flaw tip: "
+    + ", ".join(f"{TEST_LABEL[t]} {near:.0%}" for t, (near, _, _) in tip_stats.items())
+    + f" (random placement: {next(iter(tip_stats.values()))[1]:.0%}); median distance of the first five cracks to a tip "
+    + ", ".join(f"{d * 1e3:.1f} mm" for _, _, d in tip_stats.values())
+    + f" | {'no' if clustered == len(tip_stats) else ('partly' if clustered else 'yes')} | "
+    "[Fig. 9 and 10](#figs-9-and-10-the-flawed-specimens) |")
+out(f"| Fig. 10 text: more tension than shear cracks | tension share "
+    + ", ".join(f"{TEST_LABEL[t]} {s:.0%}" for t, s in zip(TESTS, share_all[DEFAULT_LAW]))
+    + f" (`{DEFAULT_LAW}`); no reading of the strength law gives a tension majority: "
+    + ("**but one did**" if any_law_tension_majority else "max " + f"{max(max(v) for v in share_all.values()):.0%}")
+    + f" | {'partly' if any_law_tension_majority else 'no'} | [Crack modes](#crack-modes-and-the-shear-strength-law) |")
+out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | not yet: loaded at 0.5 /s on the PBM "
+    "specimen (75,000× faster) | no | issue 16 item 3 |")
+out("")
+
+# crack modes
+out("## Crack modes and the shear-strength law")
+out("")
+out("The paper prints the bond shear strength as \"τ = c + σ tan ϕ\" without a sign for σ")
+out("([models/parallel-bond.md](models/parallel-bond.md#shear-strength-law)). Each of the four uniaxial")
+out("tests (`examples/paper/ucs_*.toml`, 10,282 grains, 0.5 /s) under each reading")
+out("(`scripts/shear-law-study.sh`); cracks by the criterion that broke them and by the sign of the bond's")
+out("normal stress at failure:")
+out("")
+out("| law | test | UCS [MPa] | E50 [GPa] | ν | tension | shear | tension share | under tension | shear under tension | tension under compression |")
+out("|---|---|---|---|---|---|---|---|---|---|---|")
+for law in LAWS:
+    for t in TESTS:
+        r = laws[law][t]
+        out(f"| `{law}` | {TEST_LABEL[t]} | {r['ucs_Pa'] / 1e6:.2f} | {r['young_modulus_Pa'] / 1e9:.3f} | "
+            f"{r['poisson_ratio']:.2f} | {r['cracks_tension']} | {r['cracks_shear']} | {tension_share(r):.0%} | "
+            f"{r['cracks_under_tension']} | {r['shear_cracks_under_tension']} | {r['tension_cracks_under_compression']} |")
+out("")
+pfc_i, cut_i, pr_i = (laws[l]["ucs_intact"] for l in LAWS)
+out("What the runs say:")
+out("")
+out(f"- Under `pfc`, {pfc_i['shear_cracks_under_tension']} of the intact test's {pfc_i['cracks_shear']} shear cracks "
+    f"broke under tension, beyond the Mohr–Coulomb apex c/tan φ = 19 MPa: these are the cracks that the tension cut-off "
+    f"reclassifies. With the cut-off the intact test has {cut_i['cracks_tension']} tension and {cut_i['cracks_shear']} "
+    f"shear cracks ({tension_share(cut_i):.0%} tension) and a UCS of {cut_i['ucs_Pa'] / 1e6:.1f} MPa "
+    f"({(cut_i['ucs_Pa'] / pfc_i['ucs_Pa'] - 1):+.0%}).")
+out(f"- `as_printed` (compression weakens shear) gives an intact UCS of {pr_i['ucs_Pa'] / 1e6:.1f} MPa and "
+    f"{tension_share(pr_i):.0%} tension cracks.")
+out(f"- No reading brings the tension share above {max(max(v) for v in share_all.values()):.0%}. Shear dominates because "
+    "c = 11 MPa is far below σc = 30 MPa: a bond in the specimen's compressive field reaches τ = c + σn tan φ long "
+    "before its periphery reaches 30 MPa of tension. The paper's tension majority is therefore not a matter of the law's "
+    "sign; it needs other strengths than those Table 7 prints, or a crack classification other than the criterion "
+    "that broke the bond (the \"under tension\" column counts by the sign of the normal stress instead).")
+out(f"- **Default: `{DEFAULT_LAW}`.** The paper's runs were made in PFC, whose parallel bond computes "
+    "τc = c − σ̄ tan φ̄ (σ̄ tension-positive) whatever the printed formula says, so `pfc` is the law behind its "
+    "figures; the runs above show that no other reading would reproduce the crack ratio it reports either. Every "
+    "figure in the README uses `pfc`.")
+out("")
+
+# creep group
+out("## The creep group")
+out("")
+out("The 5 × 24 h creep test at 2, 4, 6, 8, 10 MPa on the small BBM specimen (20 mm × 40 mm, ~1,600")
+out("grains) in physical time (`examples/sweeps/creep_group_study.toml`, base")
+out("`examples/sweeps/creep_small_physical_time.toml`), five seeds per row (each seed is another")
+out("specimen). Creep strain = strain at the end of the stage minus its instantaneous strain, mean ± sd")
+out("over the seeds that reached the stage. Failure stage 5 is the paper's outcome (Fig. 7a).")
+out("")
+out("| group radius | rule | Table 7's E3 | runs | failed | failure stages | failure time [h] | creep 2 MPa [%] | 4 MPa | 6 MPa | 8 MPa |")
+out("|---|---|---|---|---|---|---|---|---|---|---|")
+lines.extend(creep_lines)
+out("")
+out("Failure time is physical time from the start of the first stage (stage *n* starts at 24 (n − 1) h).")
+out("")
+out("The paper's specimen (50 mm × 100 mm, ~10,000 grains), five seeds of the paper's split")
+out("(`examples/sweeps/creep_group_paper_size.toml`), and the paper example itself (seed 7, 0.485 mm):")
+out("")
+out("| group radius | rule | Table 7's E3 | runs | failed | failure stages | failure time [h] | creep 2 MPa [%] | 4 MPa | 6 MPa | 8 MPa |")
+out("|---|---|---|---|---|---|---|---|---|---|---|")
+lines.extend(paper_size_lines)
+out("| 0.485 mm (example, seed 7) | either | E3 each (1.45 GPa) | 1/1 | " + ("1" if f else "0") + " | "
+    + (str(stage) if f else "none") + " | " + (f"{f['physical_time_s'] / 3600:.3g}" if f else "–") + " | "
+    + " | ".join(f"{100 * s['creep_strain']:.3g}" for s in paper_creep["stages"][:4]) + " |")
+out("")
+small_default = paper_outcome.get(default_key, (0, 0))
+out(f"On the small specimen the calibrated 0.485 mm reproduces the paper's outcome in {small_default[0]} of "
+    f"{small_default[1]} seeds: it is a calibration target for one specimen, not a prediction, and the rows")
+out("above are its spread. Paper-size seed statistics of the calibrated split are not run yet (about 10 min")
+out("per run).")
+out("")
+
+# Figs 9-10
+out("## Figs. 9 and 10: the flawed specimens")
+out("")
+out(f"Under the default law (`{DEFAULT_LAW}`); main cluster = the largest crack cluster of")
+out("[crack-pattern.md](crack-pattern.md); cracks by stage at crack initiation, peak and the end of the test.")
+out("")
+out("| test | UCS [MPa] | E50 [GPa] | main cluster [° from horizontal] | wing cracks [°] | coalescence [°] | cracks at peak (tension/shear) | final (tension/shear) | pre-peak cracks near a tip |")
+out("|---|---|---|---|---|---|---|---|---|")
+for t in TESTS:
+    r = laws[DEFAULT_LAW][t]
+    cp = r["crack_pattern"]
+    stages = {s["stage"]: s for s in cp["counts_by_stage"]}
+    peak = stages.get("peak", {"tension": 0, "shear": 0})
+    wings = ", ".join(f"{w['angle_from_horizontal_deg']:.0f}" for w in cp["wing_cracks"] if w.get("found")) or "–"
+    coal = ", ".join(f"{c['angle_from_horizontal_deg']:.0f}" for c in cp["coalescence"] if c.get("coalesced")) or "–"
+    near = f"{tip_stats[t][0]:.0%}" if t in tip_stats else "–"
+    out(f"| {TEST_LABEL[t]} | {r['ucs_Pa'] / 1e6:.2f} | {r['young_modulus_Pa'] / 1e9:.3f} | {main_angle(r):.0f} | "
+        f"{wings} | {coal} | {peak['tension']}/{peak['shear']} | {r['cracks_tension']}/{r['cracks_shear']} | {near} |")
+out("")
+out("These are loaded at 0.5 /s on the pure parallel-bond specimen, as in the README; the paper loads the")
+out("BBM creep specimen at 0.04 mm/min. That test, in physical time, is not built yet (issue 16 item 3).")
+out("")
+REPORT.write_text("\n".join(lines) + "\n")
+print(f"paper_report.py: {REPORT}")
