@@ -12,6 +12,7 @@ import math
 import pathlib
 import platform
 import statistics
+import subprocess
 import sys
 import tomllib
 
@@ -53,6 +54,35 @@ laws = {law: {t: summary(OUT / "shear_law_study" / law / t) for t in TESTS} for 
 sweep_rows = list(csv.DictReader(open(OUT / "creep_group_study" / "sweep.csv")))
 paper_size_rows = list(csv.DictReader(open(OUT / "creep_group_paper_size" / "sweep.csv")))
 paper_creep = summary(OUT / "creep_physical_time")
+pbm_creep = summary(OUT / "creep_pbm_physical_time")
+IMAGES = REPORT.parent / "images"
+
+
+def history(run_dir, *columns):
+    rows = list(csv.DictReader(open(run_dir / "history.csv")))
+    return [[float(r[c]) for r in rows[1:]] for c in columns]  # row 0 is before loading
+
+
+def draw_fig7a(png):
+    """Fig. 7a: axial strain against physical time of the BBM specimen and its PBM twin (gnuplot)."""
+    png.parent.mkdir(parents=True, exist_ok=True)
+    dat = png.with_suffix(".dat")
+    with open(dat, "w") as f:
+        for name in ("creep_physical_time", "creep_pbm_physical_time"):
+            t, e = history(OUT / name, "physical_time", "axial_strain")
+            f.write("".join(f"{a / 3600:.10g} {100 * b:.10g}\n" for a, b in zip(t, e)) + "\n\n")
+    script = f"""set terminal pngcairo size 1200,800 font ',14'
+set output '{png.name}'
+set title "Fig. 7a: the paper's 5 x 24 h creep test in physical time, BBM specimen and its pure parallel-bond twin"
+set xlabel 'physical time [h]'
+set ylabel 'axial strain [%]'
+set key left top box opaque
+set grid
+plot '{dat.name}' index 0 with lines lw 2 lc rgb '#1f77b4' title 'BBM (Burgers contacts on the grains of R >= 0.485 mm)', \\
+     '{dat.name}' index 1 with lines lw 2 dt 2 lc rgb 'black' title 'PBM (every contact a parallel bond)'
+"""
+    png.with_suffix(".gp").write_text(script)
+    subprocess.run(["gnuplot", png.with_suffix(".gp").name], cwd=png.parent, check=True)
 
 
 def flaw_tips(run_dir):
@@ -216,8 +246,15 @@ out(f"| — at the paper's size, calibrated split | {text} | {'yes' if stage == 
 fifth, n = paper_size_outcome.get(paper_key, (0, 0))
 out(f"| — at the paper's size, the paper's 0.45 mm split | {outcome_text_in(paper_size_outcome, paper_key)} | "
     f"{outcome_match_in(paper_size_outcome, paper_key)} | [The creep group](#the-creep-group) |")
-out("| Fig. 7a: the pure PBM specimen shows no creep | explicit twin `examples/paper/creep_pbm_only.toml`: "
-    "not run by this script (2 h); the README records its run | not run here | README |")
+draw_fig7a(IMAGES / "fig7a_bbm_pbm.png")
+pbm_ratio = max(abs(s["creep_strain"]) / s["instantaneous_strain"] for s in pbm_creep["stages"])
+bbm_ratio = min(s["creep_strain"] / s["instantaneous_strain"] for s in paper_creep["stages"][:4])
+out("| Fig. 7a: the pure PBM specimen shows no creep, the BBM one does | paper specimen in physical time: PBM twin "
+    f"creep at most {pbm_ratio:.1e} of each stage's instantaneous strain, no failure"
+    f"{'' if not pbm_creep.get('failed') else ' (but it failed)'}; BBM at least {bbm_ratio:.1%} at 2–8 MPa "
+    "([images/fig7a_bbm_pbm.png](images/fig7a_bbm_pbm.png)) | "
+    f"{'yes' if pbm_ratio < 1e-3 and bbm_ratio > 10 * pbm_ratio and not pbm_creep.get('failed') else 'no'} | "
+    "`creep_pbm_physical_time/` |")
 out("| Fig. 7b: grain dislocation in BBM, not in PBM (displacement fields) | not drawn yet | not run | issue 16 item 4 |")
 quiet = all(s["cracks_formed"] == 0 for s in paper_creep["stages"][:3])
 out("| Fig. 7c: no cracks in attenuated and steady creep; damage causes the accelerated creep at 10 MPa | "
@@ -248,6 +285,9 @@ out(f"| Fig. 10 text: more tension than shear cracks | tension share "
     + f" | {'partly' if any_law_tension_majority else 'no'} | [Crack modes](#crack-modes-and-the-shear-strength-law) |")
 out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | not yet: loaded at 0.5 /s on the PBM "
     "specimen (75,000× faster) | no | issue 16 item 3 |")
+out("")
+
+out("![Fig. 7a](images/fig7a_bbm_pbm.png)")
 out("")
 
 # crack modes

@@ -9,6 +9,7 @@
 #     creep_group_paper_size/ the paper's 0.45 mm split on the paper's specimen, 5 seeds
 #                             (examples/sweeps/creep_group_paper_size.toml)
 #     creep_physical_time/    the paper example examples/paper/creep_physical_time.toml
+#     creep_pbm_physical_time/ its pure parallel-bond twin (no creep group), for Fig. 7a
 # Environment: CREEPDEM (the binary; default build/release/creepdem).
 # Cost on this 2-core machine (2026-12-17): about 80 min (35 for the 12 uniaxial runs, 20 for the 35
 # small creep runs, 25 for the paper-size creep runs). Finished runs are kept: a second call rewrites
@@ -33,5 +34,11 @@ if [[ -f "$dir/summary.json" ]] && grep -q '"status": "completed"' "$dir/summary
   echo "reproduce-paper.sh: $dir already done"
 else
   "$bin" run examples/paper/creep_physical_time.toml --out "$dir" --quiet
+fi
+dir=$out/creep_pbm_physical_time
+if [[ -f "$dir/summary.json" ]] && grep -q '"status": "completed"' "$dir/summary.json"; then
+  echo "reproduce-paper.sh: $dir already done"
+else
+  "$bin" run examples/paper/creep_physical_time.toml --set contacts.creep_group_radius=1.0 --out "$dir" --quiet
 fi
 python3 scripts/paper_report.py "$out" docs/paper-reproduction.md "$(( $(date +%s) - start ))"

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -108,7 +109,11 @@ private:
         // S = tau_min/(k t_wave) is the paper's ~40 (docs/theory/time-scale.md) costs total_duration/(k dt) cycles.
         const double separation = 40.0;
         const double k_explicit = creep_->shortest_viscous_time() / (separation * creep_->wave_transit_time());
-        const double explicit_cycles = total_duration_ / (k_explicit * creep_->explicit_timestep());
+        // Without viscous contacts (a pure parallel-bond twin) there is no time scale to compare with: NaN
+        // (null in the summary), not a cost of 0.
+        const double explicit_cycles = std::isfinite(k_explicit) && k_explicit > 0.0
+                                           ? total_duration_ / (k_explicit * creep_->explicit_timestep())
+                                           : std::numeric_limits<double>::quiet_NaN();
         const std::uint64_t total_cycles = creep_->total_cycles();
         const auto counts = world_.crack_counts();
         nlohmann::json results = {{"protocol", "creep"},
@@ -124,7 +129,8 @@ private:
                                   {"explicit_estimate_meaning",
                                    "time-scaled explicit run at separation tau_min/(k t_wave) = 40, the paper's"},
                                   {"speed_up_vs_explicit_estimate",
-                                   total_cycles > 0 ? explicit_cycles / static_cast<double>(total_cycles) : 0.0},
+                                   total_cycles > 0 ? explicit_cycles / static_cast<double>(total_cycles)
+                                                    : std::numeric_limits<double>::quiet_NaN()},
                                   {"real_time_explicit_cycles", total_duration_ / creep_->explicit_timestep()},
                                   {"stages", stage_json},
                                   {"events", creep_->events()}};
@@ -149,9 +155,13 @@ private:
                                                          s["cascade_cycles"].get<std::uint64_t>()));
         }
         const double wall = test_.recorder().elapsed_seconds();
-        std::fprintf(stderr, "%s: %llu cycles in all; explicit time-scaled estimate %.3g (speed-up %.3g); wall-clock time "
-                     "%d min %02d s\n", sc_.name.c_str(), static_cast<unsigned long long>(total_cycles), explicit_cycles,
-                     total_cycles ? explicit_cycles / static_cast<double>(total_cycles) : 0.0, static_cast<int>(wall / 60.0),
+        const std::string estimate =
+            std::isfinite(explicit_cycles)
+                ? fmt::format("explicit time-scaled estimate {:.3g} (speed-up {:.3g})", explicit_cycles,
+                              total_cycles ? explicit_cycles / static_cast<double>(total_cycles) : 0.0)
+                : std::string("no viscous contacts, so no explicit time-scaled estimate");
+        std::fprintf(stderr, "%s: %llu cycles in all; %s; wall-clock time %d min %02d s\n", sc_.name.c_str(),
+                     static_cast<unsigned long long>(total_cycles), estimate.c_str(), static_cast<int>(wall / 60.0),
                      static_cast<int>(wall) % 60);
         if (outcome_.failure) print_creep_failure(sc_.name, *outcome_.failure, 4);
         std::fprintf(stderr, "%s: results in %s\n", sc_.name.c_str(), options_.dir.string().c_str());

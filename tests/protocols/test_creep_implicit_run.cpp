@@ -4,6 +4,7 @@
 // 1 and 2 threads, and refuses a problem that is not quasi-static and a time_scale with a clear message.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -63,6 +64,28 @@ TEST(CreepImplicitRun, CreepsInPhysicalTimeLogsItsStepsAndIsThreadIndependent) {
     // the ~1,000 contacts of this specimen do not all reach the parallel threshold, the sums do).
     const RunOutput two = run(scenario(1.0), sp, "implicit_t2", 2);
     EXPECT_EQ(one.history, two.history);
+}
+
+TEST(CreepImplicitRun, ABondOnlyTwinDoesNotCreepInPhysicalTime) {
+    // The paper's Fig. 7a in physical time: with no creep group (no grain reaches the split radius) every
+    // contact is a parallel bond, which has no viscosity, so under the held stress the strain cannot move.
+    // What is left is the difference between two equilibria each converged to the default tolerance:
+    // creep below 1e-5 of the instantaneous strain (measured: 3e-8), where the BBM twin above creeps
+    // by more than 1e-2 of it. There is no viscous time scale, so the summary has no explicit estimate
+    // (null, not a cost of 0).
+    std::string text = scenario(1.0);
+    text.replace(text.find("creep_group_radius = 0.48e-3"), 28, "creep_group_radius = 1.0");
+    text.replace(text.find("equilibrium_tolerance = 1e-4\n"), 29, "");  // the default, as the examples
+    const RunOutput pbm = run(text, test::tiny_rock_specimen(), "pbm_twin", 1);
+    const auto& r = pbm.summary["results"];
+    ASSERT_EQ(r["creep_contacts"].get<int>(), 0);
+    const auto& st = r["stages"][0];
+    EXPECT_GT(st["instantaneous_strain"].get<double>(), 0.0);
+    EXPECT_LT(std::abs(st["creep_strain"].get<double>()), 1e-5 * st["instantaneous_strain"].get<double>())
+        << st["creep_strain"] << " of " << st["instantaneous_strain"];
+    EXPECT_FALSE(r["failed"].get<bool>());
+    EXPECT_TRUE(r["explicit_cycles_estimate"].is_null());
+    EXPECT_TRUE(r["speed_up_vs_explicit_estimate"].is_null());
 }
 
 TEST(CreepImplicitRun, RefusesAProblemThatIsNotQuasiStaticAndATimeScale) {
