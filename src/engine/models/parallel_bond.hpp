@@ -165,7 +165,7 @@ struct ParallelBondModel {
 
     // Crack hook (crack.hpp), shared with the smooth joint (bond_failure.hpp).
     static bool crack_pending(const State& s) { return s.failure.crack_pending(); }
-    static CrackReport take_crack(State& s) { return s.failure.take_crack(s.radius); }
+    static CrackReport take_crack(State& s) { return s.failure.take_crack(s.radius, s.tensile_strength, s.cohesion, s.tan_friction, s.shear_law); }
 
     /// Peripheral stresses of the current bond force (P&C 2004 eq. 9) [Pa].
     static double tensile_stress(const State& s) {

@@ -149,7 +149,7 @@ struct SmoothJointModel {
     // Crack hook (crack.hpp), shared with the parallel bond (bond_failure.hpp): a bonded joint that
     // breaks is a micro-crack.
     static bool crack_pending(const State& s) { return s.failure.crack_pending(); }
-    static CrackReport take_crack(State& s) { return s.failure.take_crack(s.radius); }
+    static CrackReport take_crack(State& s) { return s.failure.take_crack(s.radius, s.tensile_strength, s.cohesion, s.tan_friction, s.shear_law); }
 
     /// Peripheral stresses of the joint's current force [Pa]: sigma tension > 0, tau, and tau_c.
     static double tensile_stress(const State& s) { return -s.joint_fn / s.area; }
