@@ -185,7 +185,10 @@ PointOutcome outcome_of(const PreparedPoint& p, int status, double seconds) {
         o.status = "failed";
         o.results = s.value("results", nlohmann::json::object());
         o.reason = s.value("status", "") == "failed" ? s.value("message", "") : last_line(p.dir / "log.txt");
-        if (!WIFEXITED(status)) o.reason = fmt::format("crashed (signal {}); see {}", WTERMSIG(status), (p.dir / "log.txt").string());
+        // A signal is not always a crash: SIGKILL is the out-of-memory killer or a person, so name it.
+        if (!WIFEXITED(status))
+            o.reason = fmt::format("stopped by signal {} ({}); see {}", WTERMSIG(status), strsignal(WTERMSIG(status)),
+                                   (p.dir / "log.txt").string());
     }
     return o;
 }
