@@ -9,10 +9,19 @@ namespace creepdem {
 namespace {
 
 std::atomic<int> g_requests{0};
+constexpr int kChildSlots = 64;
+std::atomic<int> g_children[kChildSlots];  // pids of process-group leaders; 0 = free (static: zeroed)
 
-// Async-signal-safe: an atomic increment, and _exit on the second signal.
+// Async-signal-safe: an atomic increment; on the second signal, kill() of the registered children's
+// groups and _exit.
 extern "C" void on_stop_signal(int signal) {
-    if (g_requests.fetch_add(1) >= 1) _exit(128 + signal);
+    if (g_requests.fetch_add(1) >= 1) {
+        for (auto& slot : g_children) {
+            const int pid = slot.load();
+            if (pid > 0) kill(-pid, SIGKILL);
+        }
+        _exit(128 + signal);
+    }
 }
 
 }  // namespace
@@ -27,5 +36,19 @@ void install_interrupt_handlers() {
 }
 
 bool interrupt_requested() { return g_requests.load(std::memory_order_relaxed) > 0; }
+
+void register_child_process(int pid) {
+    for (auto& slot : g_children) {
+        int free = 0;
+        if (slot.compare_exchange_strong(free, pid)) return;
+    }
+}
+
+void unregister_child_process(int pid) {
+    for (auto& slot : g_children) {
+        int mine = pid;
+        if (slot.compare_exchange_strong(mine, 0)) return;
+    }
+}
 
 }  // namespace creepdem

@@ -13,6 +13,13 @@ void install_interrupt_handlers();
 /// Whether a stop was asked for (by a signal).
 [[nodiscard]] bool interrupt_requested();
 
+/// A child process leading its own process group (a sweep's point) that the second signal must stop
+/// too: the handler then kills its group (SIGKILL) before it exits, so no child outlives the program
+/// (files are written atomically, so the child leaves only complete ones). Up to 64 at a time; more are
+/// not tracked. Async-signal-safe bookkeeping (atomic slots).
+void register_child_process(int pid);
+void unregister_child_process(int pid);
+
 /// Thrown at the step boundary where a run stopped on request, after its checkpoint and outputs.
 struct Interrupted {
     unsigned long long step = 0;  ///< the world's step count there

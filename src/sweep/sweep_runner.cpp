@@ -147,6 +147,7 @@ pid_t spawn_point(const PreparedPoint& p, const SweepDef& def, const SweepOption
     posix_spawn_file_actions_destroy(&files);
     posix_spawnattr_destroy(&attr);
     if (rc != 0) throw SimulationError(fmt::format("sweep: cannot start {}: {}", argv[0], std::strerror(rc)));
+    register_child_process(pid);  // a second Ctrl-C kills it with the sweep (core/interrupt.hpp)
     return pid;
 }
 
@@ -220,6 +221,7 @@ PointOutcome run_point(const PreparedPoint& p, const SweepDef& def, const SweepO
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
+    unregister_child_process(pid);
     PointOutcome o = outcome_of(p, status, now_s() - start);
     report(def, options, p, o);
     return o;
@@ -249,6 +251,7 @@ void run_points_locally(const std::vector<const PreparedPoint*>& todo, const Swe
         if (done > 0 && running.count(done)) {
             const Running r = running[done];
             running.erase(done);
+            unregister_child_process(done);
             PointOutcome o = outcome_of(*r.point, status, now_s() - r.start);
             report(def, options, *r.point, o);
             outcomes[r.point->point.index - 1] = std::move(o);

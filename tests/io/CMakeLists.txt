@@ -3,6 +3,7 @@ creepdem_add_tests(creepdem_tests_io unit
   test_csv_reader.cpp
   test_duration_text.cpp
   test_history_table.cpp
+  test_interrupt.cpp
   test_json_summary.cpp
   test_periodic_flusher.cpp
   test_progress.cpp
