@@ -16,8 +16,12 @@ std::string_view to_string(ShearStrengthLaw law) {
     return "unknown";
 }
 
+namespace {
+constexpr ShearStrengthLaw kLaws[] = {ShearStrengthLaw::Pfc, ShearStrengthLaw::TensionCutoff, ShearStrengthLaw::AsPrinted};
+}  // namespace
+
 bool parse_shear_strength_law(std::string_view name, ShearStrengthLaw& law) {
-    for (const ShearStrengthLaw l : {ShearStrengthLaw::Pfc, ShearStrengthLaw::TensionCutoff, ShearStrengthLaw::AsPrinted}) {
+    for (const ShearStrengthLaw l : kLaws) {
         if (name == to_string(l)) {
             law = l;
             return true;
@@ -28,7 +32,9 @@ bool parse_shear_strength_law(std::string_view name, ShearStrengthLaw& law) {
 
 ShearStrengthLaw read_shear_strength_law(TableReader& table) {
     ShearStrengthLaw law = ShearStrengthLaw::Pfc;
-    const std::string name = table.choice_or("shear_strength_law", "pfc", {"pfc", "tension_cutoff", "as_printed"});
+    std::vector<std::string> names;  // the scenario's choices are the laws' own names
+    for (const ShearStrengthLaw l : kLaws) names.emplace_back(to_string(l));
+    const std::string name = table.choice_or("shear_strength_law", names.front(), names);
     parse_shear_strength_law(name, law);
     return law;
 }
