@@ -76,7 +76,8 @@ void bind_lab_test(py::module_& m) {
     py::enum_<RampStop>(m, "RampStop")
         .value("POST_PEAK", RampStop::PostPeak)
         .value("MAX_STRAIN", RampStop::MaxStrain)
-        .value("STEP_LIMIT", RampStop::StepLimit);
+        .value("STEP_LIMIT", RampStop::StepLimit)
+        .value("CASCADE", RampStop::Cascade);
     py::enum_<HoldStop>(m, "HoldStop").value("DONE", HoldStop::Done).value("STEP_LIMIT", HoldStop::StepLimit).value("FAILURE", HoldStop::Failure);
     py::enum_<ConsolidateStop>(m, "ConsolidateStop")
         .value("CONSOLIDATED", ConsolidateStop::Consolidated)
@@ -284,14 +285,16 @@ void bind_lab_test(py::module_& m) {
             "physical_time_creep",
             [](PyLabTest& t, double rate_tolerance, double equilibrium_tolerance, double event_time_tolerance,
                double max_step_fraction, double min_step_factor, std::uint64_t max_relaxation_cycles,
-               std::uint64_t max_cascade_cycles, double failure_strain) {
+               std::uint64_t max_cascade_cycles, double failure_strain, std::uint64_t max_load_solves) {
                 const PhysicalTimeSettings s{rate_tolerance,  equilibrium_tolerance, event_time_tolerance, max_step_fraction,
-                                             min_step_factor, max_relaxation_cycles, max_cascade_cycles,   failure_strain};
+                                             min_step_factor, max_relaxation_cycles, max_cascade_cycles,   failure_strain,
+                                             max_load_solves};
                 return std::make_unique<PhysicalTimeCreep>(t.test(), s);
             },
             py::keep_alive<0, 1>(), py::arg("rate_tolerance") = 0.025, py::arg("equilibrium_tolerance") = 1e-6,
             py::arg("event_time_tolerance") = 1e-6, py::arg("max_step_fraction") = 0.2, py::arg("min_step_factor") = 1e-4,
             py::arg("max_relaxation_cycles") = 200000, py::arg("max_cascade_cycles") = 2000000, py::arg("failure_strain") = 0.05,
+            py::arg("max_load_solves") = 5000,
             "The physical-time creep solver on this test (after relax): checks that the problem is quasi-static\n"
             "(InputError otherwise); its hold(stress, duration) stages run in physical time with real viscosities.")
         .def(

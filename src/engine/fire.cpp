@@ -126,12 +126,13 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         move = *start;
         has_move = true;
     }
-    auto shift_platen = [&](double dy) {
-        Wall& w = world.walls()[platen->wall];
+    auto shift_wall = [&](std::uint32_t wall, double dy) {
+        Wall& w = world.walls()[wall];
         w.p0.y += dy;
         w.p1.y += dy;
         w.displacement.y += dy;
     };
+    auto shift_platen = [&](double dy) { shift_wall(platen->wall, dy); };
     auto impose_before = [&] {
         for (std::size_t i = 0; i < n; ++i) {
             if (p.inv_mass[i] == 0.0) continue;
@@ -145,6 +146,10 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         if (platen) {
             shift_platen(move.platen_dy);
             world.walls()[platen->wall].velocity.y += move.platen_dy / dt;
+        }
+        for (const FireWallMove& m : move.wall_moves) {
+            shift_wall(m.wall, m.dy);
+            world.walls()[m.wall].velocity.y += m.dy / dt;
         }
         world.invalidate_contacts();
     };
@@ -163,6 +168,10 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             p.theta[i] -= move.dtheta[i];
         }
         if (platen) shift_platen(-move.platen_dy);
+        for (const FireWallMove& m : move.wall_moves) {  // the cycle moved it a second time
+            shift_wall(m.wall, -m.dy);
+            world.walls()[m.wall].velocity.y -= m.dy / dt_cycle;
+        }
     };
     // Coarse axial correction: the platen servo removes its force error only as fast as the slowest
     // (axial) mode of the specimen relaxes, several transit times per e-fold. Every coarse_interval

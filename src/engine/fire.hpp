@@ -56,9 +56,16 @@ struct FireSettings {
 /// A first guess for the solve (a predictor): every free grain starts displaced by (dx, dy, dtheta)
 /// and the platen by platen_dy, at rest. The contacts see the move as an increment, as if the grains
 /// had made it in one cycle.
+struct FireWallMove {
+    std::uint32_t wall = 0;
+    double dy = 0.0;  ///< [m]
+};
 struct FireStart {
     std::vector<double> dx, dy, dtheta;  ///< per grain [m], [m], [rad]
     double platen_dy = 0.0;              ///< [m]
+    /// Walls held fixed in the solve that move by dy inside its first cycle, as the platen does (a
+    /// displacement-controlled load increment: the contacts see the move as an increment).
+    std::vector<FireWallMove> wall_moves = {};
 };
 
 /// A side wall held by a horizontal force inside the solve (a confining stress): equilibrium is

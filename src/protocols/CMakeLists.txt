@@ -8,6 +8,8 @@ target_sources(creepdem_protocols PRIVATE
   stages/unload.cpp
   stages/consolidate.cpp
   stages/physical_time_creep.cpp
+  stages/physical_time_strain_ramp.cpp
+  load_ramp_locator.cpp
   uniaxial.cpp
   brazilian.cpp
   creep_stages.cpp

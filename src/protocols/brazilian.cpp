@@ -79,7 +79,8 @@ int run_brazilian(const Scenario& sc, const Specimen& rectangle, const RecorderO
                            "split (a low bond cohesion, or platens without friction)");
     nlohmann::json results = {{"protocol", "brazilian"},
                               {"stop_reason", ramp.stop == RampStop::PostPeak ? "post_peak"
-                                              : ramp.stop == RampStop::MaxStrain ? "max_strain" : "max_steps"},
+                                              : ramp.stop == RampStop::MaxStrain ? "max_strain"
+                                              : ramp.stop == RampStop::Cascade   ? "runaway_cascade" : "max_steps"},
                               {"disc_diameter_m", diameter},
                               {"disc_grains", disc.size()},
                               {"bonds_installed", rock.bonds},

@@ -28,7 +28,8 @@ namespace {
 
 PhysicalTimeSettings solver_settings(const CreepProtocolDef& p) {
     return {p.rate_tolerance,    p.equilibrium_tolerance, p.event_time_tolerance, p.max_step_fraction,
-            p.min_step_factor,   p.max_relaxation_cycles, p.max_cascade_cycles,   p.failure_strain};
+            p.min_step_factor,   p.max_relaxation_cycles, p.max_cascade_cycles,   p.failure_strain,
+            p.max_load_solves};
 }
 
 // The physical-time multi-stage creep test: relaxation, the solver's set-up and quasi-static check,

@@ -16,6 +16,7 @@
 #include "protocols/flaws.hpp"
 #include "protocols/rock_setup.hpp"
 #include "protocols/stages/consolidate.hpp"
+#include "protocols/stages/physical_time_creep.hpp"
 #include "protocols/stages/relax.hpp"
 #include "protocols/stages/strain_ramp.hpp"
 #include "record/world_pictures.hpp"
@@ -166,6 +167,7 @@ const char* ramp_stop_text(RampStop stop) {
         case RampStop::PostPeak: return "post_peak";
         case RampStop::MaxStrain: return "max_strain";
         case RampStop::StepLimit: return "max_steps";
+        case RampStop::Cascade: return "runaway_cascade";
     }
     return "max_steps";
 }
@@ -224,10 +226,12 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     RockWorld rock = make_rock_world(sc, sp, 1.0, p.confining_stress > 0.0);
     World& world = rock.world;
     const std::size_t bonds = rock.bonds;
-    LabTest test(rock, sc, options,
-                 {"axial_strain", "axial_stress", "lateral_strain", "cracks_tension", "cracks_shear", "cracks",
-                  "platen_imbalance"},
-                 {sc.output.history_every, sc.output.snapshot_every, 1.0});
+    const bool physical_time = p.solver == "implicit";
+    std::vector<std::string> columns = {"axial_strain", "axial_stress", "lateral_strain", "cracks_tension", "cracks_shear",
+                                        "cracks", "platen_imbalance"};
+    if (physical_time) columns.insert(columns.end(), {"physical_time", "step_h", "relaxation_cycles"});
+    LabTest test(rock, sc, options, columns, {sc.output.history_every, sc.output.snapshot_every, 1.0});
+    std::optional<PhysicalTimeCreep> solver;  // the loading in physical time (solver = "implicit")
     RunRecorder& rec = test.recorder();
     RelaxResult relaxed;
     StrainRampResult ramp;
@@ -269,12 +273,24 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
         if (p.confining_stress > 0.0) consolidation_steps = consolidate(test, {p.confining_stress}).steps;  // triaxial
         test.sample();
         // 2. Load at constant strain rate; the peak and the crack-initiation state are kept for pictures.
-        ramp = strain_ramp(test, {p.strain_rate, p.ramp_steps, p.max_strain, p.stop_fraction, p.max_steps},
-                           [&](const RampSample& s) {
-                               if (!options.pictures) return;
-                               if (s.new_peak) at_peak = s.world;  // pictures of the peak are drawn after the run
-                               initiation.observe(s.world, s.gauges.axial_stress, s.so_far.cracks_at_peak);
-                           });
+        const StrainRamp loading{p.strain_rate, p.ramp_steps, p.max_strain, p.stop_fraction, p.max_steps};
+        const RampObserver keep_pictures = [&](const RampSample& s) {
+            if (!options.pictures) return;
+            if (s.new_peak) at_peak = s.world;  // pictures of the peak are drawn after the run
+            initiation.observe(s.world, s.gauges.axial_stress, s.so_far.cracks_at_peak);
+        };
+        if (physical_time) {
+            PhysicalTimeSettings settings;
+            settings.equilibrium_tolerance = p.equilibrium_tolerance;
+            settings.max_relaxation_cycles = p.max_relaxation_cycles;
+            settings.max_cascade_cycles = p.max_cascade_cycles;
+            world.set_time(0.0);  // physical time from the start of the loading
+            solver.emplace(test, settings);  // checks the problem is quasi-static (InputError otherwise)
+            test.keep(*solver);
+            ramp = solver->strain_ramp(loading, {p.strain_increment, p.event_strain_tolerance}, keep_pictures);
+        } else {
+            ramp = strain_ramp(test, loading, keep_pictures);
+        }
     } catch (const SimulationError& e) {
         rec.finish(world, "failed", {{"protocol", "uniaxial"}}, e.what());
         throw;
@@ -283,6 +299,16 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     const std::string stop_reason = ramp_stop_text(ramp.stop);
 
     UniaxialReport report = report_uniaxial(test, sc, relaxed, ramp, p.strain_rate, p.imbalance_warning);
+    if (solver) {
+        report.results["solver"] = p.solver;
+        report.results["physical_time_s"] = solver->time();
+        report.results["loading_steps"] = ramp.steps;
+        report.results["rejected_steps"] = solver->rejected_steps();
+        report.results["relaxation_cycles"] = solver->total_cycles();
+        report.results["shortest_viscous_time_s"] = solver->shortest_viscous_time();
+        report.results["wave_transit_time_s"] = solver->wave_transit_time();
+        report.results["bond_failure_events"] = solver->events().size();
+    }
     if (p.confining_stress > 0.0) {
         report.results["confining_stress_Pa"] = p.confining_stress;
         report.results["consolidation_steps"] = consolidation_steps;

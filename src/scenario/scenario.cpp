@@ -126,6 +126,19 @@ void read_uniaxial(TableReader& t, Scenario& s) {
     read_ramp_keys(t, p);
     p.imbalance_warning = t.number_or("imbalance_warning", p.imbalance_warning, Range::positive());
     p.confining_stress = t.number_or("confining_stress", 0.0, Range::non_negative());
+    p.solver = t.choice_or("solver", p.solver, {"explicit", "implicit"});
+    if (p.solver == "implicit") {
+        if (p.confining_stress > 0.0)
+            t.fail("confining_stress", "the implicit (physical-time) uniaxial test is unconfined: remove confining_stress or use "
+                                       "solver = \"explicit\"");
+        p.strain_increment = t.number_or("strain_increment", p.strain_increment, {0.0, 0.01, true, false});
+        p.event_strain_tolerance = t.number_or("event_strain_tolerance", p.event_strain_tolerance, {0.0, 0.01, true, false});
+        p.equilibrium_tolerance = t.number_or("equilibrium_tolerance", p.equilibrium_tolerance, {0.0, 1.0, true, true});
+        p.max_relaxation_cycles = static_cast<std::uint64_t>(
+            t.integer_or("max_relaxation_cycles", static_cast<std::int64_t>(p.max_relaxation_cycles), 1, INT64_MAX));
+        p.max_cascade_cycles = static_cast<std::uint64_t>(
+            t.integer_or("max_cascade_cycles", static_cast<std::int64_t>(p.max_cascade_cycles), 1, INT64_MAX));
+    }
     if (!s.specimen) t.fail("kind", "the uniaxial protocol needs a [specimen]");
     t.finish();
     s.protocol = p;
@@ -182,6 +195,8 @@ void read_creep(TableReader& t, Scenario& s) {
             t.integer_or("max_relaxation_cycles", static_cast<std::int64_t>(p.max_relaxation_cycles), 1, INT64_MAX));
         p.max_cascade_cycles = static_cast<std::uint64_t>(
             t.integer_or("max_cascade_cycles", static_cast<std::int64_t>(p.max_cascade_cycles), 1, INT64_MAX));
+        p.max_load_solves = static_cast<std::uint64_t>(
+            t.integer_or("max_load_solves", static_cast<std::int64_t>(p.max_load_solves), 1, INT64_MAX));
     }
     if (!s.specimen) t.fail("kind", "the creep protocol needs a [specimen]");
     t.finish();

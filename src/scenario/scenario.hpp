@@ -41,6 +41,14 @@ struct UniaxialProtocolDef {
     /// Lateral stress held by servo-controlled side walls [Pa]; 0 = unconfined (no side walls). When
     /// > 0 the specimen is consolidated to it isotropically before the loading (a triaxial test).
     double confining_stress = 0.0;
+    /// "explicit" (time steps of the real masses) or "implicit": the loading in physical time, as
+    /// displacement increments with creep steps between equilibrium solves (docs/uniaxial-physical-time.md).
+    std::string solver = "explicit";
+    double strain_increment = 2e-5;         ///< implicit: axial strain per loading step, at most [-]
+    double event_strain_tolerance = 1e-6;   ///< implicit: bond failures located to this axial strain [-]
+    double equilibrium_tolerance = 1e-6;    ///< implicit: FIRE unbalanced ratio [-]
+    std::uint64_t max_relaxation_cycles = 200000;  ///< implicit: FIRE cycles per solve before giving up
+    std::uint64_t max_cascade_cycles = 2000000;    ///< implicit: cycles of one cascade before it stops the test
 };
 
 /// "brazilian": the specimen trimmed to the largest centred disc and compressed along a diameter
@@ -95,6 +103,7 @@ struct CreepProtocolDef {
     double min_step_factor = 1e-4;          ///< implicit: h >= this x the shortest viscous time [-]
     std::uint64_t max_relaxation_cycles = 200000;  ///< implicit: FIRE cycles per solve before giving up
     std::uint64_t max_cascade_cycles = 2000000;    ///< implicit: cycles of one cascade before "runaway"
+    std::uint64_t max_load_solves = 5000;          ///< implicit: trial solves of one load ramp before "failure"
     /// Lateral stress held by servo-controlled side walls [Pa]; 0 = unconfined. When > 0 the specimen
     /// is consolidated to it isotropically before the first stage; stage stresses are the axial stress.
     double confining_stress = 0.0;

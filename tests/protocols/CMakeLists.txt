@@ -3,6 +3,7 @@ creepdem_add_tests(creepdem_tests_protocols unit
   test_creep_stages.cpp
   test_servo.cpp
   test_bond_events.cpp
+  test_load_ramp_locator.cpp
 )
 creepdem_add_tests(creepdem_tests_protocols_physics physics
   test_uniaxial_run.cpp
@@ -20,6 +21,9 @@ creepdem_add_tests(creepdem_tests_implicit_creep physics
 )
 creepdem_add_tests(creepdem_tests_creep_implicit_physics physics
   test_creep_implicit_run.cpp
+)
+creepdem_add_tests(creepdem_tests_uniaxial_physical_time physics
+  test_uniaxial_physical_time.cpp
 )
 creepdem_add_tests(creepdem_tests_creep_implicit_vs_explicit physics
   test_creep_implicit_vs_explicit.cpp

@@ -191,3 +191,42 @@ TEST(Scenario, CreepAtFractionsOfTheStrength) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+std::string uniaxial_with(const std::string& protocol_lines) {
+    return "name = \"u\"\n[simulation]\ntimestep = \"auto\"\n[specimen]\nfile = \"s.csv\"\n[contacts.ball_ball]\nmodel = \"linear\"\n"
+           "effective_modulus = 1e8\nfriction = 0.4\n[protocol]\nkind = \"uniaxial\"\nstrain_rate = 6.67e-6\n" + protocol_lines;
+}
+
+std::string uniaxial_error(const std::string& protocol_lines) {
+    try {
+        parse_scenario(uniaxial_with(protocol_lines), "case.toml");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "(no error)";
+}
+
+TEST(Scenario, UniaxialInPhysicalTimeReadsItsKeysAndRefusesTheOthers) {
+    const Scenario s = parse_scenario(uniaxial_with("solver = \"implicit\"\nstrain_increment = 1e-5\n"), "case.toml");
+    const auto& p = std::get<UniaxialProtocolDef>(s.protocol);
+    EXPECT_EQ(p.solver, "implicit");
+    EXPECT_DOUBLE_EQ(p.strain_increment, 1e-5);
+    EXPECT_DOUBLE_EQ(p.event_strain_tolerance, 1e-6);
+    EXPECT_EQ(std::get<UniaxialProtocolDef>(parse_scenario(uniaxial_with(""), "case.toml").protocol).solver, "explicit");
+    // The implicit solver's keys with the explicit one: unknown there, located.
+    const std::string a = uniaxial_error("strain_increment = 1e-5\n");
+    EXPECT_NE(a.find("case.toml:13:1"), std::string::npos) << a;
+    EXPECT_NE(a.find("strain_increment: unknown key"), std::string::npos) << a;
+    const std::string b = uniaxial_error("solver = \"implicit\"\nconfining_stress = 1e6\n");
+    EXPECT_NE(b.find("confining_stress"), std::string::npos) << b;
+    EXPECT_NE(b.find("unconfined"), std::string::npos) << b;
+    const std::string c = uniaxial_error("solver = \"implicit\"\nstrain_increment = 0.5\n");
+    EXPECT_NE(c.find("strain_increment"), std::string::npos) << c;
+    EXPECT_NE(uniaxial_error("solver = \"fast\"\n").find("solver"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace creepdem

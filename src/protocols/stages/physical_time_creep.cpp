@@ -69,7 +69,8 @@ void PhysicalTimeCreep::fail(PhysicalTimeHoldResult& st, CreepFailureKind kind, 
     st.failure = CreepFailure{kind, std::move(reason), test_.stage_number(), t_};
 }
 
-std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(PhysicalTimeHoldResult& st, const FirePlaten& platen) {
+std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(std::uint64_t& cascade_cycles,
+                                                                     const std::optional<FirePlaten>& platen) {
     std::uint64_t used = 0;
     const std::size_t first = world_.cracks().size();
     for (;;) {
@@ -79,7 +80,7 @@ std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(PhysicalTim
         const FireResult r = creep_step(world_, 0.0, fs_, platen, nullptr, TrialStep::Cascade);
         used += r.cycles;
         total_cycles_ += r.cycles;
-        st.cascade_cycles += r.cycles;
+        cascade_cycles += r.cycles;
         const std::size_t broken = world_.cracks().size() - first;
         if (r.collapsed)
             return Trouble{CreepFailureKind::Cascade,
@@ -105,38 +106,33 @@ FirePlaten PhysicalTimeCreep::platen_at(const PhysicalTimeHoldResult& st, double
 
 // The load change, clock frozen (dashpots locked): a quasi-static ramp of the platen stress from the
 // last stage's to this one's. Trial solves evaluate the bonds elastically; a bond that would break is
-// located on the ramp (secant on its failure ratio, linear in the load for an elastic response) to
-// kLoadEventTolerance of the increment, broken there with any other within it, and its cascade solved
-// (real masses, failure on) before the ramp goes on. So the cracks of a load change do not depend on
-// the solver's fictitious path or masses. Returns the cycles it took.
-//
-// The location is bracketed: `above` is the smallest trial known to break a located bond, with the
-// ratios there. A failure ratio that grows faster than linearly in the load puts every secant short
-// of the break; after a short trial the next one is at least the bracket's midpoint, so the bracket
-// halves at least every second trial (a plain secant from `done` to the full load crept towards
-// the break in thousands of solves: issue of a ramp that "stalled" at 4.008 of 6 MPa).
-std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
-    std::uint64_t cycles_used = 0;
-    double done = 0.0, trial = 1.0;
-    bool elastic = true;
-    double above = 2.0;  // > 1: no break bracketed
-    std::vector<BondRatio> ratios_above;
-    bool fell_short = false;
-    auto forget_bracket = [&] {
-        above = 2.0;
-        ratios_above.clear();
-        fell_short = false;
-    };
-    const AssemblyPositions ramp_start = assembly_positions(world_, rock().top);
+// located on the ramp to kLoadEventTolerance of the increment (LoadRampLocator, which says where each
+// trial goes), broken there with any other within it, and its cascade solved (real masses, failure on)
+// before the ramp goes on. So the cracks of a load change do not depend on the solver's fictitious
+// path or masses. Each trial starts at a step boundary (a committed state): an interrupt stops the
+// ramp there and a resumed run goes on from the same trial.
+void PhysicalTimeCreep::ramp_load(CreepLoop& loop) {
+    PhysicalTimeHoldResult& st = loop.st;
+    LoadRampLocator& ramp = loop.ramp;
     auto after_cascade = [&](std::optional<Trouble> trouble) {
         if (!trouble) return false;
         trouble->reason += ", at the load change";
         fail(st, *trouble);
         return true;
     };
-    while (done < 1.0) {
-        const double fraction = std::min(1.0, trial);
-        const double d = fraction - done;
+    while (!ramp.finished()) {
+        test_.step_boundary(loop);
+        if (ramp.trials() >= s_.max_load_solves) {
+            fail(st, CreepFailureKind::NoEquilibrium,
+                 fmt::format("the load ramp did not reach the stage load within max_load_solves = {} trial solves (it "
+                             "stood at {:.4g} MPa of {:.4g} after {} located breaks): the specimen fails progressively "
+                             "under the load change",
+                             s_.max_load_solves, (st.from_stress + ramp.done() * st.increment) / 1e6, target_ / 1e6,
+                             ramp.breaks()));
+            return;
+        }
+        const double fraction = ramp.trial();
+        const double d = ramp.increment();
         FirePlaten pl = platen_at(st, fraction);  // the coarse correction with the last stage's stiffness
         pl.axial_stiffness = axial_stiffness_;
         pl.base_wall = rock().bottom;
@@ -154,63 +150,44 @@ std::uint64_t PhysicalTimeCreep::ramp_load(PhysicalTimeHoldResult& st) {
         world_.set_bond_failure(true);
         st.load_cycles += r.cycles;
         total_cycles_ += r.cycles;
-        cycles_used += r.cycles;
+        loop.ramp_cycles += r.cycles;
         if (r.collapsed) {
             fail(st, CreepFailureKind::Cascade,
                  fmt::format("the specimen collapsed under the stage load (axial strain past failure_strain = {:g})",
                              s_.failure_strain));
-            return cycles_used;
+            return;
         }
         if (!r.converged) {
             fail(st, CreepFailureKind::NoEquilibrium, "no equilibrium under the stage load (dashpots locked)");
-            return cycles_used;
+            return;
         }
         const std::vector<BondRatio> after = bond_ratios(world_);
-        const BondEventEstimate e = estimate_bond_events(before, after, d);
         test_.progress(0.0, fmt::format("stage {} load ramp at {:.4g} MPa of {:.3g} (trial to {:.4g} MPa), {} breaks located "
                                         "in {} trials, cracks {}, cycles {}",
-                                        st.record.index, (st.from_stress + done * st.increment) / 1e6, target_ / 1e6,
+                                        st.record.index, (st.from_stress + ramp.done() * st.increment) / 1e6, target_ / 1e6,
                                         (st.from_stress + fraction * st.increment) / 1e6, st.load_events,
                                         st.load_location_solves, world_.crack_counts().total(), total_cycles_));
-        if (e.first_crossing > d) {  // no located bond reached its strength
-            done = fraction;
-            trial = 1.0;
-            if (world_.cracks().size() > cracks_before) {  // a bond of a model not located in time broke in the solve
-                elastic = false;
-                forget_bracket();
-                if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
-            } else if (above <= 1.0) {  // short of a bracketed break: the secant to it, or the midpoint
-                const double gap = above - done;
-                const BondEventEstimate to_above = estimate_bond_events(after, ratios_above, gap);
-                trial = done + std::min(to_above.first_crossing + 0.5 * kLoadEventTolerance, gap);
-                if (fell_short) trial = std::max(trial, done + 0.5 * gap);
-                fell_short = true;
-            }
-            continue;
+        switch (ramp.judge(before, after, world_.cracks().size() > cracks_before)) {
+            case LoadRampLocator::Verdict::Reached: break;
+            case LoadRampLocator::Verdict::Cascade:  // a bond of a model not located in time broke in the solve
+                if (after_cascade(cascade(st.cascade_cycles, platen_at(st, ramp.done())))) return;
+                break;
+            case LoadRampLocator::Verdict::Retry:
+                world_ = backup;
+                ++st.load_location_solves;
+                break;
+            case LoadRampLocator::Verdict::Break:
+                break_bonds_due(world_, before, after, d, ramp.tolerance());
+                ++st.load_events;
+                if (after_cascade(cascade(st.cascade_cycles, platen_at(st, ramp.done())))) return;
+                break;
         }
-        elastic = false;
-        if (d - e.first_crossing > kLoadEventTolerance) {  // retry to just past the first break
-            world_ = backup;
-            ++st.load_location_solves;
-            above = fraction;
-            ratios_above = after;
-            fell_short = false;
-            trial = done + e.first_crossing + 0.5 * kLoadEventTolerance;
-            continue;
-        }
-        break_bonds_due(world_, before, after, d, kLoadEventTolerance);
-        forget_bracket();
-        done = fraction;
-        trial = 1.0;
-        ++st.load_events;
-        if (after_cascade(cascade(st, platen_at(st, done)))) return cycles_used;
     }
-    if (elastic) {  // an elastic load change: the predictor of the next one
-        load_from_ = ramp_start;
+    if (ramp.elastic()) {  // an elastic load change: the predictor of the next one
+        load_from_ = loop.ramp_start;
         load_to_ = assembly_positions(world_, rock().top);
         load_increment_ = st.increment;
     }
-    return cycles_used;
 }
 
 // Creep steps to the end of the stage (see the top of this file): step control by the viscous-rate
@@ -292,7 +269,7 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
             ++st.events;
             break_bonds_due(world_, ratios_before, ratios_after, h, st.t_event);
             const std::size_t n_before = world_.cracks().size();
-            const std::optional<Trouble> trouble = cascade(st, st.platen);
+            const std::optional<Trouble> trouble = cascade(st.cascade_cycles, st.platen);
             events_.push_back({{"stage", st.record.index},
                                {"physical_time_s", t_},
                                {"bonds_broken", world_.cracks().size() - cracks0},
@@ -328,6 +305,10 @@ PhysicalTimeHoldResult PhysicalTimeCreep::hold(double stress, double duration) {
     if (auto done = test_.replayed_result<PhysicalTimeHoldResult>()) return *done;
     CreepLoop loop;
     if (!test_.resumed(loop)) start_hold(loop, stress, duration);
+    if (loop.loading) {
+        ramp_load(loop);
+        finish_load(loop);
+    }
     creep_steps(loop);
     PhysicalTimeHoldResult& st = loop.st;
     st.record.last_row = test_.last_row();
@@ -336,7 +317,7 @@ PhysicalTimeHoldResult PhysicalTimeCreep::hold(double stress, double duration) {
     return test_.completed(st);
 }
 
-// The hold up to its first creep step: its limits, the load change, the creep steps' platen.
+// The hold's limits and its load change's start.
 void PhysicalTimeCreep::start_hold(CreepLoop& loop, double stress, double duration) {
     PhysicalTimeHoldResult& st = loop.st;
     test_.begin_load_stage(stress);
@@ -361,8 +342,17 @@ void PhysicalTimeCreep::start_hold(CreepLoop& loop, double stress, double durati
     st.t_event = s_.event_time_tolerance * st.record.duration;
     st.from_stress = last_stress_;
     st.increment = target_ - st.from_stress;
+    loop.loading = true;
+    loop.ramp = LoadRampLocator(kLoadEventTolerance);
+    loop.ramp_start = assembly_positions(world_, rock().top);
+    loop.ramp_cycles = 0;
+}
 
-    cycles_step_ = ramp_load(st);
+// After the load change: the held row, the axial stiffness it measured, the creep steps' platen.
+void PhysicalTimeCreep::finish_load(CreepLoop& loop) {
+    PhysicalTimeHoldResult& st = loop.st;
+    loop.loading = false;
+    cycles_step_ = loop.ramp_cycles;
     h_used_ = 0.0;
     const RockGauges held = sample();
     st.record.held_row = test_.last_row();

@@ -27,7 +27,9 @@
 
 #include "protocols/creep_report.hpp"
 #include "protocols/implicit_creep.hpp"
+#include "protocols/load_ramp_locator.hpp"
 #include "protocols/stages/lab_test.hpp"
+#include "protocols/stages/strain_ramp.hpp"
 
 namespace creepdem {
 
@@ -40,6 +42,13 @@ struct PhysicalTimeSettings {
     std::uint64_t max_relaxation_cycles = 200000;  ///< FIRE cycles per solve before giving up
     std::uint64_t max_cascade_cycles = 2000000;    ///< cycles of one cascade before "runaway"
     double failure_strain = 0.05;           ///< creep failure at this axial strain [-]
+    std::uint64_t max_load_solves = 5000;   ///< trial solves of one load ramp before it counts as failure
+};
+
+/// How the physical-time strain ramp steps.
+struct PhysicalTimeLoading {
+    double strain_increment = 2e-5;        ///< axial strain per loading step, at most [-]
+    double event_strain_tolerance = 1e-6;  ///< bond failures located to this axial strain [-]
 };
 
 /// One hold as the solver ran it: the shared record, the outcome and the solver's counters.
@@ -88,6 +97,11 @@ public:
     /// One load stage (LabTest::begin_load_stage is called here): load change, then creep steps.
     PhysicalTimeHoldResult hold(double stress, double duration);
 
+    /// Loading at the axial strain rate of `stage` in physical time (stages/physical_time_strain_ramp.cpp):
+    /// displacement increments of the platens with a creep step over each, bond failures located in
+    /// time, cascades at fixed platens. The same result as the explicit strain_ramp (stages/strain_ramp.hpp).
+    StrainRampResult strain_ramp(const StrainRamp& stage, const PhysicalTimeLoading& loading, const RampObserver& observer = {});
+
     [[nodiscard]] double time() const { return t_; }                       ///< physical time [s]
     [[nodiscard]] double shortest_viscous_time() const { return tau_min_; }  ///< [s]
     [[nodiscard]] double wave_transit_time() const { return t_wave_; }       ///< [s]
@@ -114,12 +128,17 @@ private:
     void fail(PhysicalTimeHoldResult& st, CreepFailureKind kind, std::string reason);
     void fail(PhysicalTimeHoldResult& st, const Trouble& trouble) { fail(st, trouble.kind, trouble.reason); }
     static bool running(const PhysicalTimeHoldResult& st) { return st.stop == HoldStop::Done; }
-    std::optional<Trouble> cascade(PhysicalTimeHoldResult& st, const FirePlaten& platen);
+    // Solves with failure on and the clock frozen until a solve breaks no bond; the platen
+    // force-controlled, or (nullopt) every wall held where it is.
+    std::optional<Trouble> cascade(std::uint64_t& cascade_cycles, const std::optional<FirePlaten>& platen);
     FirePlaten platen_at(const PhysicalTimeHoldResult& st, double fraction) const;
-    std::uint64_t ramp_load(PhysicalTimeHoldResult& st);
-    // What the creep steps carry from one to the next (a checkpoint saves it).
+    // What the load ramp and the creep steps carry from one step to the next (a checkpoint saves it).
     struct CreepLoop {
         PhysicalTimeHoldResult st;
+        bool loading = false;          // in the load ramp (ramp_load), before the creep steps
+        LoadRampLocator ramp;
+        AssemblyPositions ramp_start;  // where the ramp started (the predictor of the next load)
+        std::uint64_t ramp_cycles = 0;
         FirePlaten platen;             // the creep steps' platen
         double h = 0.0, h_previous = 0.0;
         bool have_previous = false;
@@ -127,13 +146,19 @@ private:
         AssemblyPositions previous_positions;
         template <class Archive>
         void serialize(Archive& a) {
-            a(st, platen);
+            a(st);
+            raw(a, loading);
+            a(ramp, ramp_start);
+            raw(a, ramp_cycles);
+            a(platen);
             raw_all(a, h, h_previous, have_previous);
             raw_vector(a, previous_before);
             a(previous_positions);
         }
     };
     void start_hold(CreepLoop& loop, double stress, double duration);
+    void ramp_load(CreepLoop& loop);
+    void finish_load(CreepLoop& loop);
     void creep_steps(CreepLoop& loop);
 
     LabTest& test_;

@@ -17,6 +17,30 @@ struct RampLoop {
 
 }  // namespace
 
+bool book_ramp_sample(StrainRampResult& r, const RockGauges& g, std::size_t cracks) {
+    const double strain = g.axial_strain, stress = g.axial_stress;
+    const bool new_peak = stress > r.peak_stress;
+    if (new_peak) {
+        r.peak_stress = stress;
+        r.strain_at_peak = strain;
+        r.cracks_at_peak = cracks;
+    }
+    if (stress > 0.2 * r.peak_stress && strain <= r.strain_at_peak) {
+        const double mean = 0.5 * (g.top_force + g.bottom_force);
+        const double imbalance = mean > 0.0 ? std::abs(g.top_force - g.bottom_force) / mean : 0.0;
+        r.max_imbalance_pre_peak = std::max(r.max_imbalance_pre_peak, imbalance);
+    }
+    return new_peak;
+}
+
+std::optional<RampStop> ramp_stop_at(const StrainRamp& stage, const StrainRampResult& r, const RockGauges& g) {
+    if (stage.stop_fraction > 0.0 && r.peak_stress > 0.0 && g.axial_strain > r.strain_at_peak &&
+        g.axial_stress < stage.stop_fraction * r.peak_stress)
+        return RampStop::PostPeak;
+    if (g.axial_strain >= stage.max_strain) return RampStop::MaxStrain;
+    return std::nullopt;
+}
+
 StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampObserver& observer) {
     if (auto done = test.replayed_result<StrainRampResult>()) return *done;
     RockWorld& rock = test.rock();
@@ -44,27 +68,15 @@ StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampO
         if ((k + 1) % every == 0) {
             const RockGauges g = test.sample();
             const double strain = g.axial_strain, stress = g.axial_stress;
-            const bool new_peak = stress > r.peak_stress;
-            if (new_peak) {
-                r.peak_stress = stress;
-                r.strain_at_peak = strain;
-                r.cracks_at_peak = world.crack_counts().total();
-            }
-            if (stress > 0.2 * r.peak_stress && strain <= r.strain_at_peak) {
-                const double mean = 0.5 * (g.top_force + g.bottom_force);
-                const double imbalance = mean > 0.0 ? std::abs(g.top_force - g.bottom_force) / mean : 0.0;
-                r.max_imbalance_pre_peak = std::max(r.max_imbalance_pre_peak, imbalance);
-            }
+            const bool new_peak = book_ramp_sample(r, g, world.crack_counts().total());
             if (observer) observer({world, g, new_peak, r});
             test.progress(std::min(1.0, strain / stage.max_strain),
                           fmt::format("strain {:.3g}% stress {:.3g} MPa cracks {}", 100 * strain, stress / 1e6,
                                       world.crack_counts().total()));
-            if (stage.stop_fraction > 0.0 && r.peak_stress > 0.0 && strain > r.strain_at_peak &&
-                stress < stage.stop_fraction * r.peak_stress) {
-                r.stop = RampStop::PostPeak;
+            if (const auto stop = ramp_stop_at(stage, r, g)) {
+                r.stop = *stop;
                 break;
             }
-            if (strain >= stage.max_strain) { r.stop = RampStop::MaxStrain; break; }
         }
         if (snapshot_every && (k + 1) % snapshot_every == 0) test.snapshot();
     }

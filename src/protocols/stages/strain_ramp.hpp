@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 
 #include "protocols/stages/lab_test.hpp"
 
@@ -20,7 +21,12 @@ struct StrainRamp {
     std::uint64_t max_steps = 0;        ///< steps of this stage; 0 = no limit
 };
 
-enum class RampStop { PostPeak, MaxStrain, StepLimit };
+enum class RampStop {
+    PostPeak,
+    MaxStrain,
+    StepLimit,
+    Cascade,  ///< physical time: a bond-failure cascade at fixed platens did not settle (a violent failure)
+};
 
 struct StrainRampResult {
     RampStop stop = RampStop::MaxStrain;
@@ -44,5 +50,11 @@ struct RampSample {
 using RampObserver = std::function<void(const RampSample&)>;
 
 StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampObserver& observer = {});
+
+/// Books a history sample of a strain ramp (either solver) into `r`: the peak, and the platen imbalance
+/// before it; returns whether this sample set the peak.
+bool book_ramp_sample(StrainRampResult& r, const RockGauges& g, std::size_t cracks);
+/// Whether the ramp stops at this sample (post-peak or max_strain), and why.
+std::optional<RampStop> ramp_stop_at(const StrainRamp& stage, const StrainRampResult& r, const RockGauges& g);
 
 }  // namespace creepdem
