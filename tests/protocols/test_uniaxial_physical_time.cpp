@@ -25,7 +25,7 @@ namespace {
 std::string scenario(const std::string& protocol, double viscosity_divisor = 1.0, const std::string& output = "") {
     std::string s = test::rock_scenario_head("ucs_physical_time_test", 11e6, "creep_group_radius = 0.48e-3\n");
     s += test::table7_creep_table(viscosity_divisor);
-    return s + "[protocol]\nkind = \"uniaxial\"\nstop_fraction = 0.7\n" + protocol + "[output]\nvtk = false\n" + output;
+    return s + "[protocol]\nkind = \"uniaxial\"\nstop_fraction = 0.9\n" + protocol + "[output]\nvtk = false\n" + output;
 }
 
 struct RunOutput {
@@ -46,39 +46,38 @@ RunOutput run(const std::string& text, const std::string& tag, int threads = 1) 
 
 double relative(double a, double b) { return std::abs(a - b) / std::abs(b); }
 
-TEST(UniaxialPhysicalTime, AtAFastRateItAgreesWithTheExplicitTest) {
+TEST(UniaxialPhysicalTime, AgreesWithTheExplicitTestWhenFastAndIsSofterWhenSlow) {
+    // Fast: 0.5 /s, every dashpot locked (the test lasts ~0.02 s).
     const RunOutput exp = run(scenario("strain_rate = 0.5\n", 1.0, "history_every = 100\n"), "explicit_fast");
     const RunOutput imp = run(scenario("strain_rate = 0.5\nsolver = \"implicit\"\n"), "implicit_fast");
     ASSERT_EQ(imp.results["solver"], "implicit");
     EXPECT_EQ(imp.results["stop_reason"], "post_peak");
-    // E50 is elastic: the two must agree to the explicit test's own quasi-static error, the platen
-    // imbalance before the peak (a few % at 0.5 /s), plus 1 % for its sampling (100 steps).
-    const double tol_e = 0.01 + exp.results["max_platen_imbalance_pre_peak"].get<double>();
-    EXPECT_LT(relative(imp.results["young_modulus_Pa"], exp.results["young_modulus_Pa"]), tol_e);
-    // The peak depends on which bonds break first, where the explicit cascades are dynamic and the
-    // physical-time ones quasi-static: 10 % (measured on this specimen: see the test's log).
-    EXPECT_LT(relative(imp.results["ucs_Pa"], exp.results["ucs_Pa"]), 0.10);
-    std::printf("E50 explicit %.4g implicit %.4g GPa; UCS %.4g / %.4g MPa\n",
-                exp.results["young_modulus_Pa"].get<double>() / 1e9, imp.results["young_modulus_Pa"].get<double>() / 1e9,
-                exp.results["ucs_Pa"].get<double>() / 1e6, imp.results["ucs_Pa"].get<double>() / 1e6);
-}
+    const double e_exp = exp.results["young_modulus_Pa"], e_imp = imp.results["young_modulus_Pa"];
+    const double s_exp = exp.results["ucs_Pa"], s_imp = imp.results["ucs_Pa"];
+    std::printf("fast: E50 explicit %.4g implicit %.4g GPa; UCS %.4g / %.4g MPa\n", e_exp / 1e9, e_imp / 1e9, s_exp / 1e6,
+                s_imp / 1e6);
+    // E50 is elastic: the two agree to the explicit test's own quasi-static error, the platen imbalance
+    // before the peak, plus 1 % for its sampling (a row every 100 steps).
+    EXPECT_LT(relative(e_imp, e_exp), 0.01 + exp.results["max_platen_imbalance_pre_peak"].get<double>());
+    // The peak depends on which bonds break first, and the explicit cascades are dynamic where the
+    // physical-time ones are quasi-static: 10 % (measured: 0.1 %).
+    EXPECT_LT(relative(s_imp, s_exp), 0.10);
 
-TEST(UniaxialPhysicalTime, ASlowTestIsSofterAndIsThreadIndependent) {
-    // Viscosities / 100: Kelvin time 21.6 s, Maxwell time 216 s. At 1e-5 /s the test lasts ~1,000 s,
-    // many viscous times; at 0.5 /s a few ms, none.
-    const std::string slow = scenario("strain_rate = 1e-5\nsolver = \"implicit\"\n", 100.0);
-    const RunOutput fast = run(scenario("strain_rate = 0.5\nsolver = \"implicit\"\n", 100.0), "fast");
+    // Slow: viscosities / 10 (Kelvin time 216 s, Maxwell time 2,160 s) at 1e-5 /s, a test of ~1,000 s,
+    // several Kelvin times, in steps of 1e-4 strain (h = 10 s, 0.05 Kelvin times). (At 0.5 /s these
+    // viscosities are still locked: the fast run stands for both.)
+    const std::string slow = scenario("strain_rate = 1e-5\nsolver = \"implicit\"\nstrain_increment = 1e-4\n", 10.0);
     const RunOutput one = run(slow, "slow_t1", 1);
-    const double e_fast = fast.results["young_modulus_Pa"], e_slow = one.results["young_modulus_Pa"];
-    std::printf("E50 fast %.4g slow %.4g GPa; UCS %.4g / %.4g MPa; physical time %.4g / %.4g s\n", e_fast / 1e9,
-                e_slow / 1e9, fast.results["ucs_Pa"].get<double>() / 1e6, one.results["ucs_Pa"].get<double>() / 1e6,
-                fast.results["physical_time_s"].get<double>(), one.results["physical_time_s"].get<double>());
+    const double e_slow = one.results["young_modulus_Pa"], s_slow = one.results["ucs_Pa"];
+    std::printf("slow: E50 %.4g GPa, UCS %.4g MPa, physical time %.4g s\n", e_slow / 1e9, s_slow / 1e6,
+                one.results["physical_time_s"].get<double>());
     // The relaxed creep contacts carry less of the load: softer by more than the solver's noise (the
-    // equilibria are converged to 1e-6; 1 % is far above it).
-    EXPECT_LT(e_slow, 0.99 * e_fast);
+    // equilibria are converged to 1e-6 of the mean contact force; 1 % is far above it), and weaker.
+    EXPECT_LT(e_slow, 0.99 * e_imp);
+    EXPECT_LT(s_slow, s_imp);
     EXPECT_GT(one.results["physical_time_s"].get<double>(), 100.0);
     const RunOutput two = run(slow, "slow_t2", 2);
-    EXPECT_EQ(one.history, two.history);
+    EXPECT_EQ(one.history, two.history);  // threads: the same bits
 }
 
 }  // namespace
