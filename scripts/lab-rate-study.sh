@@ -22,7 +22,11 @@ bbm=(--set contacts.creep_group_radius=0.485e-3 --set 'contacts.creep_contacts="
      --set 'contacts.creep.model="burgers"' --set contacts.creep.kelvin_modulus=0.1e9
      --set contacts.creep.kelvin_viscosity=2.16e11 --set contacts.creep.maxwell_modulus=0.1e9
      --set contacts.creep.maxwell_viscosity=2.16e12 --set contacts.creep.friction=0.5)
-lab=(--set 'protocol.solver="implicit"' --set protocol.strain_rate=6.67e-6 --set output.history_every=1)
+# Loading steps of 1e-4 strain (h = 15 s, 0.007 Kelvin times) instead of the example's 2e-5: on the small
+# specimen both give UCS 10.26 MPa and E50 1.057 GPa (2026-12-17), and the steps before the peak cost
+# 5x less.
+lab=(--set 'protocol.solver="implicit"' --set protocol.strain_rate=6.67e-6 --set protocol.strain_increment=1e-4
+     --set output.history_every=1)
 scripts/figure9.sh "$out/fast" -- "${bbm[@]}" --quiet --threads 1 "$@" > "$out/fast.log" 2>&1 &
 (( jobs >= 2 )) || wait
 scripts/figure9.sh "$out/lab" -- "${bbm[@]}" "${lab[@]}" --quiet --threads 1 "$@" > "$out/lab.log" 2>&1 &

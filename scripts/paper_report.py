@@ -116,6 +116,25 @@ def pre_peak_near_tips(law, test):
     return near, len(tips) * math.pi * NEAR_TIP ** 2 / area, statistics.median(dist[:5]) if dist else float("nan")
 
 
+
+def rate_study():
+    """The lab-rate study's summaries {rate: {test: results}} (scripts/lab-rate-study.sh), or None."""
+    base = OUT / "lab_rate_study"
+    runs = {}
+    for rate in ["fast", "lab"]:
+        for t in TESTS:
+            f = base / rate / t / "summary.json"
+            if not f.exists():
+                return None
+            s = json.loads(f.read_text())
+            if s.get("status") != "completed":
+                return None
+            r = dict(s["results"])
+            r["wall_clock_s"] = s.get("wall_clock_s", float("nan"))
+            r["duration_s"] = r.get("physical_time_s", s.get("simulated_time_s", float("nan")))
+            runs.setdefault(rate, {})[t] = r
+    return runs
+
 def tension_share(r):
     return r["cracks_tension"] / max(1, r["cracks_tension"] + r["cracks_shear"])
 
@@ -314,8 +333,15 @@ out(f"| Fig. 10 text: more tension than shear cracks, \"most of the bonds are da
     + ("partly: only if the paper counted cracks by the sign of the normal stress" if majority_under and not any_law_tension_majority
        else ("yes" if any_law_tension_majority else "no"))
     + " | [Crack modes](#crack-modes-and-the-shear-strength-law) |")
-out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | not yet: loaded at 0.5 /s on the PBM "
-    "specimen (75,000× faster) | no | issue 16 item 3 |")
+RATES = rate_study()
+if RATES:
+    ratio = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] for t in TESTS]
+    out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | in physical time: UCS at the lab rate / "
+        "at 0.5 /s " + ", ".join(f"{TEST_LABEL[t]} {q:.3f}" for t, q in zip(TESTS, ratio))
+        + " | yes (the test the paper describes; the paper gives no rate comparison) | [The loading rate](#the-loading-rate) |")
+else:
+    out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | not run here (`scripts/lab-rate-study.sh`, "
+        "[uniaxial-physical-time.md](uniaxial-physical-time.md)) | not run | issue 16 item 3 |")
 out("")
 
 out("![Fig. 7a](images/fig7a_bbm_pbm.png)")
@@ -438,7 +464,39 @@ out("(`stress_strain.png`: Fig. 9's curves; `final_cracks.png`, `crack_rose.png`
 out("(1.6 MB each).")
 out("")
 out("These are loaded at 0.5 /s on the pure parallel-bond specimen, as in the README; the paper loads the")
-out("BBM creep specimen at 0.04 mm/min. That test, in physical time, is not built yet (issue 16 item 3).")
+out("BBM creep specimen at 0.04 mm/min: that test is the next section.")
+out("")
+
+out("## The loading rate")
+out("")
+out("The paper's four uniaxial tests on the BBM specimen of its creep test (the creep group at 0.485 mm, Table 7's")
+out("Burgers contacts with physical viscosities), loaded explicitly at 0.5 /s and in physical time at the paper's")
+out("0.04 mm/min over 100 mm (6.67e-6 /s; [uniaxial-physical-time.md](uniaxial-physical-time.md)).")
+out("`scripts/lab-rate-study.sh`, one thread per run.")
+out("")
+if RATES:
+    out("| test | rate | UCS [MPa] | E50 [GPa] | ν | cracks (tension/shear) | under tension | coalescence [°] | test duration | wall clock |")
+    out("|---|---|---|---|---|---|---|---|---|---|")
+    for t in TESTS:
+        for rate, label in [("fast", "0.5 /s"), ("lab", "0.04 mm/min")]:
+            r = RATES[rate][t]
+            coal = ", ".join(f"{c['angle_from_horizontal_deg']:.0f}" for c in r["crack_pattern"]["coalescence"]
+                             if c.get("coalesced")) or "–"
+            dur = r["duration_s"]
+            dur_text = f"{dur:.3g} s" if dur < 120 else f"{dur / 60:.1f} min"
+            out(f"| {TEST_LABEL[t]} | {label} | {r['ucs_Pa'] / 1e6:.2f} | {r['young_modulus_Pa'] / 1e9:.3f} | "
+                f"{r['poisson_ratio']:.2f} | {r['cracks_tension']}/{r['cracks_shear']} | {r['cracks_under_tension']} | {coal} | "
+                f"{dur_text} | {r['wall_clock_s'] / 60:.1f} min |")
+    out("")
+    du = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] - 1 for t in TESTS]
+    de = [RATES["lab"][t]["young_modulus_Pa"] / RATES["fast"][t]["young_modulus_Pa"] - 1 for t in TESTS]
+    out("At the lab rate the strength changes by " + ", ".join(f"{TEST_LABEL[t]} {100 * d:+.1f} %" for t, d in zip(TESTS, du))
+        + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s. The test lasts less than")
+    out("one Kelvin time of Table 7 (2,160 s) and the creep contacts are a minority, so the specimen is nearly")
+    out("rate-independent between these rates; with shorter viscous times it is not (the tests of")
+    out("[uniaxial-physical-time.md](uniaxial-physical-time.md): viscosities / 10 give a 10 % weaker specimen).")
+else:
+    out("Not run in this report's output directory: `scripts/lab-rate-study.sh OUT_DIR/lab_rate_study`.")
 out("")
 REPORT.write_text("\n".join(lines) + "\n")
 print(f"paper_report.py: {REPORT}")

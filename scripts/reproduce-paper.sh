@@ -12,6 +12,8 @@
 #                             takes 5-30 min on one core
 #     creep_physical_time/    the paper example examples/paper/creep_physical_time.toml
 #     creep_pbm_physical_time/ its pure parallel-bond twin (no creep group), for Fig. 7a
+#     lab_rate_study/         the four uniaxial tests on the BBM specimen at 0.5 /s and at 0.04 mm/min in
+#                             physical time (scripts/lab-rate-study.sh)
 # Environment: CREEPDEM (the binary; default build/release/creepdem).
 # Cost on this 2-core machine (2026-12-17): the 12 uniaxial runs ~35 min; the 35 small creep runs ~20 min
 # for the 25 with E3 = 1.45 GPa, and 5-30 min each on one core for the 10 with E3 split (the slowest
@@ -50,4 +52,5 @@ if [[ -f "$dir/summary.json" ]] && grep -q '"status": "completed"' "$dir/summary
 else
   "$bin" run examples/paper/creep_physical_time.toml --set contacts.creep_group_radius=1.0 --out "$dir" --quiet
 fi
+scripts/lab-rate-study.sh "$out/lab_rate_study"
 python3 scripts/paper_report.py "$out" docs/paper-reproduction.md "$(( $(date +%s) - start ))"
