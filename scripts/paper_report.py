@@ -303,7 +303,21 @@ quiet = all(s["cracks_formed"] == 0 for s in paper_creep["stages"][:3])
 out("| Fig. 7c: no cracks in attenuated and steady creep; damage causes the accelerated creep at 10 MPa | "
     "paper-size run: cracks per stage " + ", ".join(str(s["cracks_formed"]) for s in paper_creep["stages"])
     + f" | {'yes' if quiet and stage == 5 else 'partly'} | `examples/paper/creep_physical_time.toml` |")
-out("| Fig. 8: conical failure with wing cracks, no through-going crack | not analysed yet | not run | issue 16 item 4 |")
+fig8_file = OUT / "creep_physical_time" / "crack_pattern" / "crack_pattern.json"
+if fig8_file.exists():
+    fig8 = json.loads(fig8_file.read_text())
+    band = fig8["clusters"]["main"][0]
+    height = 0.10  # the paper's specimen [m]: a cluster over 80 % of it crosses the specimen
+    through = band["length_m"] >= 0.8 * height
+    out("| Fig. 8: conical failure with wing cracks, no through-going crack | the failed creep specimen: "
+        f"{fig8['clusters']['largest_fraction_of_cracks']:.0%} of its {fig8['cracks']['total']} cracks in one cluster, "
+        f"{band['length_m'] * 1e3:.0f} mm long at {band['angle_from_horizontal_deg']:.0f}° from horizontal "
+        f"(linearity {band['linearity']:.2f}; the next cluster has {fig8['clusters']['main'][1]['cracks']} cracks) | "
+        f"{'no: one through-going shear band, no cone' if through else 'partly'} | `"
+        f"{OUT}/creep_physical_time/pictures/failure_cracks.png`, `creepdem crack-pattern` |")
+else:
+    out("| Fig. 8: conical failure with wing cracks, no through-going crack | not analysed (`creepdem crack-pattern` "
+        "on the paper-size creep run) | not run | issue 16 item 4 |")
 out(f"| Fig. 9: strength and linear modulus of the intact and flawed specimens are acceptable | UCS "
     + ", ".join(f"{TEST_LABEL[t]} {laws[DEFAULT_LAW][t]['ucs_Pa'] / 1e6:.1f}" for t in TESTS)
     + " MPa; flaws weaken it | partly: loaded at 0.5 /s on a PBM specimen, not at the lab rate on the BBM one | "

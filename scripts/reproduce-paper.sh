@@ -52,5 +52,6 @@ if [[ -f "$dir/summary.json" ]] && grep -q '"status": "completed"' "$dir/summary
 else
   "$bin" run examples/paper/creep_physical_time.toml --set contacts.creep_group_radius=1.0 --out "$dir" --quiet
 fi
+"$bin" crack-pattern "$out/creep_physical_time" --out "$out/creep_physical_time/crack_pattern" > /dev/null  # Fig. 8
 scripts/lab-rate-study.sh "$out/lab_rate_study"
 python3 scripts/paper_report.py "$out" docs/paper-reproduction.md "$(( $(date +%s) - start ))"
