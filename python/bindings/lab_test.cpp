@@ -168,6 +168,25 @@ void bind_lab_test(py::module_& m) {
             py::arg("stress"), py::arg("duration"),
             "Holds the axial stress [Pa] for duration [s] of physical time: the load change from the previous hold's\n"
             "stress (clock frozen), then creep steps; a load stage of the history's stage column.")
+        .def(
+            "strain_ramp",
+            [](PhysicalTimeCreep& c, double rate, double max_strain, double stop_fraction, std::uint64_t max_steps,
+               double strain_increment, double event_strain_tolerance) {
+                if (!(rate > 0.0)) throw InputError("strain_ramp: strain_rate: expected a positive rate [1/s]");
+                if (!(strain_increment > 0.0 && strain_increment <= 0.01))
+                    throw InputError("strain_ramp: strain_increment: expected a strain in (0, 0.01]");
+                if (!(event_strain_tolerance > 0.0 && event_strain_tolerance <= 0.01))
+                    throw InputError("strain_ramp: event_strain_tolerance: expected a strain in (0, 0.01]");
+                return released([&] {
+                    return c.strain_ramp({rate, 0, max_strain, stop_fraction, max_steps},
+                                         {strain_increment, event_strain_tolerance});
+                });
+            },
+            py::arg("strain_rate"), py::arg("max_strain") = 0.05, py::arg("stop_fraction") = 0.7, py::arg("max_steps") = 0,
+            py::arg("strain_increment") = 2e-5, py::arg("event_strain_tolerance") = 1e-6,
+            "Platens approach at strain_rate [1/s] in physical time (docs/uniaxial-physical-time.md): loading steps of at\n"
+            "most strain_increment with a creep step over each, bond failures located in time; stops as LabTest.strain_ramp\n"
+            "(max_steps counts loading steps). Returns the same StrainRampResult.")
         .def_property_readonly("time", &PhysicalTimeCreep::time, "physical time [s]")
         .def_property_readonly("shortest_viscous_time", &PhysicalTimeCreep::shortest_viscous_time, "[s]")
         .def_property_readonly("wave_transit_time", &PhysicalTimeCreep::wave_transit_time, "[s]")
