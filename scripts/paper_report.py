@@ -118,22 +118,24 @@ def pre_peak_near_tips(law, test):
 
 
 def rate_study():
-    """The lab-rate study's summaries {rate: {test: results}} (scripts/lab-rate-study.sh), or None."""
+    """The lab-rate study's summaries {rate: {test: results}} of the tests done at both rates
+    (scripts/lab-rate-study.sh; a study still running gives the tests it has finished), or None."""
     base = OUT / "lab_rate_study"
-    runs = {}
-    for rate in ["fast", "lab"]:
-        for t in TESTS:
+    runs = {"fast": {}, "lab": {}}
+    for t in TESTS:
+        done = {}
+        for rate in runs:
             f = base / rate / t / "summary.json"
-            if not f.exists():
-                return None
-            s = json.loads(f.read_text())
-            if s.get("status") != "completed":
-                return None
-            r = dict(s["results"])
-            r["wall_clock_s"] = s.get("wall_clock_s", float("nan"))
-            r["duration_s"] = r.get("physical_time_s", s.get("simulated_time_s", float("nan")))
-            runs.setdefault(rate, {})[t] = r
-    return runs
+            s = json.loads(f.read_text()) if f.exists() else {}
+            if s.get("status") == "completed":
+                r = dict(s["results"])
+                r["wall_clock_s"] = s.get("wall_clock_s", float("nan"))
+                r["duration_s"] = r.get("physical_time_s", s.get("simulated_time_s", float("nan")))
+                done[rate] = r
+        if len(done) == len(runs):
+            for rate, r in done.items():
+                runs[rate][t] = r
+    return runs if runs["lab"] else None
 
 def tension_share(r):
     return r["cracks_tension"] / max(1, r["cracks_tension"] + r["cracks_shear"])
@@ -349,10 +351,14 @@ out(f"| Fig. 10 text: more tension than shear cracks, \"most of the bonds are da
     + " | [Crack modes](#crack-modes-and-the-shear-strength-law) |")
 RATES = rate_study()
 if RATES:
-    ratio = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] for t in TESTS]
+    RATE_TESTS = [t for t in TESTS if t in RATES["lab"]]
+    ratio = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] for t in RATE_TESTS]
+    missing = [TEST_LABEL[t] for t in TESTS if t not in RATES["lab"]]
     out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | in physical time: UCS at the lab rate / "
-        "at 0.5 /s " + ", ".join(f"{TEST_LABEL[t]} {q:.3f}" for t, q in zip(TESTS, ratio))
-        + " | yes (the test the paper describes; the paper gives no rate comparison) | [The loading rate](#the-loading-rate) |")
+        "at 0.5 /s " + ", ".join(f"{TEST_LABEL[t]} {q:.3f}" for t, q in zip(RATE_TESTS, ratio))
+        + (f" ({', '.join(missing)}: not run yet)" if missing else "")
+        + f" | {'partly' if missing else 'yes'} (the test the paper describes; the paper gives no rate comparison) | "
+        "[The loading rate](#the-loading-rate) |")
 else:
     out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | not run here (`scripts/lab-rate-study.sh`, "
         "[uniaxial-physical-time.md](uniaxial-physical-time.md)) | not run | issue 16 item 3 |")
@@ -491,7 +497,7 @@ out("")
 if RATES:
     out("| test | rate | UCS [MPa] | E50 [GPa] | ν | cracks (tension/shear) | under tension | coalescence [°] | test duration | wall clock |")
     out("|---|---|---|---|---|---|---|---|---|---|")
-    for t in TESTS:
+    for t in RATE_TESTS:
         for rate, label in [("fast", "0.5 /s"), ("lab", "0.04 mm/min")]:
             r = RATES[rate][t]
             coal = ", ".join(f"{c['angle_from_horizontal_deg']:.0f}" for c in r["crack_pattern"]["coalescence"]
@@ -502,9 +508,12 @@ if RATES:
                 f"{r['poisson_ratio']:.2f} | {r['cracks_tension']}/{r['cracks_shear']} | {r['cracks_under_tension']} | {coal} | "
                 f"{dur_text} | {r['wall_clock_s'] / 60:.1f} min |")
     out("")
-    du = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] - 1 for t in TESTS]
-    de = [RATES["lab"][t]["young_modulus_Pa"] / RATES["fast"][t]["young_modulus_Pa"] - 1 for t in TESTS]
-    out("At the lab rate the strength changes by " + ", ".join(f"{TEST_LABEL[t]} {100 * d:+.1f} %" for t, d in zip(TESTS, du))
+    du = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] - 1 for t in RATE_TESTS]
+    de = [RATES["lab"][t]["young_modulus_Pa"] / RATES["fast"][t]["young_modulus_Pa"] - 1 for t in RATE_TESTS]
+    if missing:
+        out(f"Not run yet at the lab rate: {', '.join(missing)} (`scripts/lab-rate-study.sh` resumes).")
+        out("")
+    out("At the lab rate the strength changes by " + ", ".join(f"{TEST_LABEL[t]} {100 * d:+.1f} %" for t, d in zip(RATE_TESTS, du))
         + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s. The test lasts less than")
     out("one Kelvin time of Table 7 (2,160 s) and the creep contacts are a minority, so the specimen is nearly")
     out("rate-independent between these rates; with shorter viscous times it is not (the tests of")
