@@ -4,7 +4,8 @@
 # viscosities), loaded
 #   fast/ explicitly at the examples' 0.5 /s (every dashpot locked), and
 #   lab/  in physical time at the paper's laboratory rate, 0.04 mm/min over 100 mm = 6.67e-6 /s
-#         (docs/uniaxial-physical-time.md): the Burgers contacts creep while the specimen is loaded.
+#         (docs/uniaxial-physical-time.md): the Burgers contacts creep while the specimen is loaded;
+#   control/ucs_intact in physical time at 0.5 /s (the solver's part of the difference).
 # Writes OUT_DIR/lab_rate.csv: one row per rate and test with UCS, E50, Poisson's ratio, crack counts,
 # coalescence angles, physical duration and cost.
 #
@@ -31,6 +32,15 @@ scripts/figure9.sh "$out/fast" -- "${bbm[@]}" --quiet --threads 1 "$@" > "$out/f
 (( jobs >= 2 )) || wait
 scripts/figure9.sh "$out/lab" -- "${bbm[@]}" "${lab[@]}" --quiet --threads 1 "$@" > "$out/lab.log" 2>&1 &
 wait
+# The control: the intact test in physical time at 0.5 /s, which separates the effect of the rate from
+# that of the solver (quasi-static cascades at fixed platens against dynamic ones).
+control=$out/control/ucs_intact
+if [[ -f "$control/summary.json" ]] && grep -q '"status": "completed"' "$control/summary.json"; then
+  echo "lab-rate-study.sh: $control already done"
+else
+  "${CREEPDEM:-build/release/creepdem}" run examples/paper/ucs_intact.toml --out "$control" "${bbm[@]}" \
+    --set 'protocol.solver="implicit"' --set protocol.strain_increment=1e-4 --set output.history_every=1 --quiet "$@"
+fi
 python3 - "$out" <<'PY'
 import csv, json, sys, pathlib
 out = pathlib.Path(sys.argv[1])

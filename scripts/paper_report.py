@@ -495,8 +495,8 @@ out("0.04 mm/min over 100 mm (6.67e-6 /s; [uniaxial-physical-time.md](uniaxial-p
 out("`scripts/lab-rate-study.sh`, one thread per run.")
 out("")
 if RATES:
-    out("| test | rate | UCS [MPa] | E50 [GPa] | ν | cracks (tension/shear) | under tension | coalescence [°] | test duration | wall clock |")
-    out("|---|---|---|---|---|---|---|---|---|---|")
+    out("| test | rate | UCS [MPa] | E50 [GPa] | ν | cracks (tension/shear) | under tension | coalescence [°] | stop | test duration | wall clock |")
+    out("|---|---|---|---|---|---|---|---|---|---|---|")
     for t in RATE_TESTS:
         for rate, label in [("fast", "0.5 /s"), ("lab", "0.04 mm/min")]:
             r = RATES[rate][t]
@@ -506,18 +506,29 @@ if RATES:
             dur_text = f"{dur:.3g} s" if dur < 120 else f"{dur / 60:.1f} min"
             out(f"| {TEST_LABEL[t]} | {label} | {r['ucs_Pa'] / 1e6:.2f} | {r['young_modulus_Pa'] / 1e9:.3f} | "
                 f"{r['poisson_ratio']:.2f} | {r['cracks_tension']}/{r['cracks_shear']} | {r['cracks_under_tension']} | {coal} | "
-                f"{dur_text} | {r['wall_clock_s'] / 60:.1f} min |")
+                f"{r['stop_reason']} | {dur_text} | {r['wall_clock_s'] / 60:.1f} min |")
     out("")
     du = [RATES["lab"][t]["ucs_Pa"] / RATES["fast"][t]["ucs_Pa"] - 1 for t in RATE_TESTS]
     de = [RATES["lab"][t]["young_modulus_Pa"] / RATES["fast"][t]["young_modulus_Pa"] - 1 for t in RATE_TESTS]
     if missing:
         out(f"Not run yet at the lab rate: {', '.join(missing)} (`scripts/lab-rate-study.sh` resumes).")
         out("")
+    control_file = OUT / "lab_rate_study" / "control" / "ucs_intact" / "summary.json"
+    control = json.loads(control_file.read_text()) if control_file.exists() else {}
+    if control.get("status") == "completed" and "ucs_intact" in RATES["lab"]:
+        c = control["results"]
+        fast, lab = RATES["fast"]["ucs_intact"], RATES["lab"]["ucs_intact"]
+        out(f"Control: the intact test in physical time at 0.5 /s gives UCS {c['ucs_Pa'] / 1e6:.2f} MPa and E50 "
+            f"{c['young_modulus_Pa'] / 1e9:.3f} GPa ({c['cracks_tension']}/{c['cracks_shear']} cracks). Of the intact "
+            f"specimen's change from 0.5 /s explicit to the lab rate ({100 * (lab['ucs_Pa'] / fast['ucs_Pa'] - 1):+.1f} %), the "
+            f"solver accounts for {100 * (c['ucs_Pa'] / fast['ucs_Pa'] - 1):+.1f} % (quasi-static cascades at fixed platens "
+            f"against dynamic ones) and the rate for {100 * (lab['ucs_Pa'] / c['ucs_Pa'] - 1):+.1f} % (the same solver at both rates).")
+        out("")
     out("At the lab rate the strength changes by " + ", ".join(f"{TEST_LABEL[t]} {100 * d:+.1f} %" for t, d in zip(RATE_TESTS, du))
-        + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s. The test lasts less than")
-    out("one Kelvin time of Table 7 (2,160 s) and the creep contacts are a minority, so the specimen is nearly")
-    out("rate-independent between these rates; with shorter viscous times it is not (the tests of")
-    out("[uniaxial-physical-time.md](uniaxial-physical-time.md): viscosities / 10 give a 10 % weaker specimen).")
+        + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s explicit. The test lasts less than")
+    out("one Kelvin time of Table 7 (2,160 s); the creep contacts are a minority. With shorter viscous times the")
+    out("rate matters more (the tests of [uniaxial-physical-time.md](uniaxial-physical-time.md): viscosities / 10")
+    out("give a 10 % weaker tiny specimen).")
 else:
     out("Not run in this report's output directory: `scripts/lab-rate-study.sh OUT_DIR/lab_rate_study`.")
 out("")
