@@ -33,11 +33,11 @@ namespace {
 // What the loading carries from step to step (a checkpoint saves it).
 struct LoadingLoop {
     StrainRampResult r;
-    std::uint64_t steps = 0, rejected = 0;
+    std::uint64_t steps = 0;
     double h = 0.0;
     template <class Archive>
     void serialize(Archive& a) {
-        raw_all(a, r, steps, rejected, h);
+        raw_all(a, r, steps, h);
     }
 };
 
@@ -98,7 +98,6 @@ StrainRampResult PhysicalTimeCreep::strain_ramp(const StrainRamp& stage, const P
         const bool broke = world_.cracks().size() > cracks0;  // bonds not located in time break in the solve
         auto reject = [&](double factor) {
             world_ = backup;
-            ++loop.rejected;
             ++rejected_total_;
             h *= factor;
         };
