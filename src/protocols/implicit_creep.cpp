@@ -197,6 +197,17 @@ BondEventEstimate estimate_bond_events(const std::vector<BondRatio>& before, con
     return e;
 }
 
+StepEventVerdict judge_step_events(const BondEventEstimate& bonds, bool broke_in_solve, double h, double t_event) {
+    using Kind = StepEventVerdict::Kind;
+    if (bonds.first_crossing <= h) {
+        // Crossed at first_crossing (secant in time): taken at the step's end when that is within t_event.
+        if (h - bonds.first_crossing > t_event) return {Kind::Retry, bonds.first_crossing + 0.5 * t_event};
+        return {Kind::Event};
+    }
+    if (broke_in_solve || bonds.time_to_failure <= t_event) return {Kind::Event};
+    return {Kind::Accept};
+}
+
 std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, const std::vector<BondRatio>& after,
                             double h, double t_event) {
     std::size_t broken = 0;

@@ -94,6 +94,17 @@ struct BondEventEstimate {
 };
 BondEventEstimate estimate_bond_events(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, double h);
 
+/// What a trial step of length h that evaluated the bonds with failure suspended means for them
+/// (docs/theory/physical-time-creep.md §7): Accept (no bond due), Event (accept the step and break the
+/// bonds due at its end: one crossed within t_event of it, reaches its strength within t_event, or
+/// broke inside the solve) or Retry (a bond crossed more than t_event before the step's end: retry with
+/// the step `retry_h`, just past the estimated crossing). One rule for creep holds and loading steps.
+struct StepEventVerdict {
+    enum class Kind { Accept, Event, Retry } kind = Kind::Accept;
+    double retry_h = 0.0;  ///< [s], for Retry
+};
+StepEventVerdict judge_step_events(const BondEventEstimate& bonds, bool broke_in_solve, double h, double t_event);
+
 /// Breaks every bond of `after` (the World's state now) that has reached its strength or would within
 /// t_event at its rate over the step, and logs their cracks; returns how many.
 std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, const std::vector<BondRatio>& after,

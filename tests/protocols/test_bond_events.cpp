@@ -39,5 +39,30 @@ TEST(BondEvents, FirstCrossingAndTimeToFailureAreThoseOfStraightLines) {
     EXPECT_EQ(estimate_bond_events(before, {bond(4, 5, 1.0)}, h).first_crossing, 0.0);
 }
 
+// The verdict on a trial step (judge_step_events), shared by creep holds and loading steps: each of
+// its four outcomes at the boundaries that separate them (the crossing exactly t_event before the
+// step's end is still taken at it; the retry aims half a tolerance past the crossing).
+TEST(BondEvents, StepVerdictRetriesEarlyCrossingsAndTakesTheRestAtTheStepEnd) {
+    using Kind = StepEventVerdict::Kind;
+    const double h = 10.0, t_event = 1.0;
+    auto estimate = [](double crossing, double to_failure) {
+        BondEventEstimate e;
+        e.first_crossing = crossing;
+        e.time_to_failure = to_failure;
+        return e;
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(judge_step_events(estimate(inf, inf), false, h, t_event).kind, Kind::Accept);
+    EXPECT_EQ(judge_step_events(estimate(inf, 1.5), false, h, t_event).kind, Kind::Accept);
+    EXPECT_EQ(judge_step_events(estimate(inf, 1.0), false, h, t_event).kind, Kind::Event);  // due within t_event
+    EXPECT_EQ(judge_step_events(estimate(inf, inf), true, 0.5, t_event).kind, Kind::Event);  // broke in the solve
+    EXPECT_EQ(judge_step_events(estimate(9.0, inf), false, h, t_event).kind, Kind::Event);   // crossed t_event before the end
+    const StepEventVerdict retry = judge_step_events(estimate(4.0, inf), false, h, t_event);
+    EXPECT_EQ(retry.kind, Kind::Retry);
+    EXPECT_DOUBLE_EQ(retry.retry_h, 4.5);
+    // A retry at the aimed step finds the crossing within t_event of its end: no second retry.
+    EXPECT_EQ(judge_step_events(estimate(4.0, inf), false, retry.retry_h, t_event).kind, Kind::Event);
+}
+
 }  // namespace
 }  // namespace creepdem

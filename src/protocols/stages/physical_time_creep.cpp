@@ -236,22 +236,14 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
         }
         const std::vector<BondRatio> ratios_after = bond_ratios(world_);
         const BondEventEstimate bonds = estimate_bond_events(ratios_before, ratios_after, h);
-        bool event = broke;
-        if (bonds.first_crossing <= h) {
-            // A bond would have broken inside the step, at first_crossing (secant in time). The event
-            // is taken at the step's end when that is within t_event; else the step is retried to just
-            // past the estimate.
-            if (h - bonds.first_crossing > st.t_event) {
-                const double aim = bonds.first_crossing + 0.5 * st.t_event;
-                reject(1.0);
-                ++st.location_solves;
-                h = aim;
-                continue;
-            }
-            event = true;
-        } else if (bonds.time_to_failure <= st.t_event) {
-            event = true;  // one reaches its strength within the time tolerance
+        const StepEventVerdict verdict = judge_step_events(bonds, broke, h, st.t_event);
+        if (verdict.kind == StepEventVerdict::Kind::Retry) {  // to just past the estimated crossing
+            reject(1.0);
+            ++st.location_solves;
+            h = verdict.retry_h;
+            continue;
         }
+        const bool event = verdict.kind == StepEventVerdict::Kind::Event;
         const std::vector<ViscousSample> after = viscous_displacements(world_);
         const double rho =
             have_previous ? viscous_rate_indicator(previous_before, before, after, h_previous, h, rate_floor_) : 0.0;

@@ -116,18 +116,13 @@ StrainRampResult PhysicalTimeCreep::strain_ramp(const StrainRamp& stage, const P
         }
         const std::vector<BondRatio> ratios_after = bond_ratios(world_);
         const BondEventEstimate bonds = estimate_bond_events(ratios_before, ratios_after, h);
-        bool event = broke;
-        if (bonds.first_crossing <= h) {
-            if (h - bonds.first_crossing > t_event) {  // retry to just past the first break
-                const double aim = bonds.first_crossing + 0.5 * t_event;
-                reject(1.0);
-                h = aim;
-                continue;
-            }
-            event = true;
-        } else if (bonds.time_to_failure <= t_event) {
-            event = true;
+        const StepEventVerdict verdict = judge_step_events(bonds, broke, h, t_event);
+        if (verdict.kind == StepEventVerdict::Kind::Retry) {  // to just past the first break
+            reject(1.0);
+            h = verdict.retry_h;
+            continue;
         }
+        const bool event = verdict.kind == StepEventVerdict::Kind::Event;
         t_ += h;
         world_.set_time(t_);
         ++loop.steps;
