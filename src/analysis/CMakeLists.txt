@@ -8,6 +8,7 @@ target_sources(creepdem_analysis PRIVATE
   crack_pattern.cpp
   run_crack_pattern.cpp
   compose_runs.cpp
+  creep_displacement.cpp
   crack_log_csv.cpp
   reanalyse_run.cpp
 )

@@ -45,22 +45,40 @@ const char* curve_colour(std::size_t k) {
 
 }  // namespace
 
-ComposedRun read_composed_run(const fs::path& dir) {
-    ComposedRun r;
-    r.dir = dir;
-    r.crack_pattern_dir = dir;
+nlohmann::json read_run_summary(const fs::path& dir) {
     const fs::path summary = dir / "summary.json";
     if (!fs::exists(summary)) {
         throw InputError(fmt::format("{}: not a run directory (no summary.json; has the run finished?)", dir.string()));
     }
+    nlohmann::json j;
     try {
-        r.summary = nlohmann::json::parse(read_text_file(summary));
+        j = nlohmann::json::parse(read_text_file(summary));
     } catch (const nlohmann::json::exception& e) {
         throw InputError(fmt::format("{}: not valid JSON: {}", summary.string(), e.what()));
     }
-    if (!r.summary.is_object()) throw InputError(fmt::format("{}: expected a JSON object", summary.string()));
-    const auto name = r.summary.find("name");
-    r.label = name != r.summary.end() && name->is_string() ? name->get<std::string>() : dir.filename().string();
+    if (!j.is_object()) throw InputError(fmt::format("{}: expected a JSON object", summary.string()));
+    return j;
+}
+
+std::string run_label(const nlohmann::json& summary, const fs::path& dir) {
+    const auto name = summary.find("name");
+    return name != summary.end() && name->is_string() ? name->get<std::string>() : dir.filename().string();
+}
+
+std::string read_run_protocol(const fs::path& dir) {
+    const nlohmann::json j = read_run_summary(dir);
+    const nlohmann::json::json_pointer p("/results/protocol");
+    if (!j.contains(p) || !j.at(p).is_string())
+        throw InputError(fmt::format("{}: no results.protocol (did the run finish?)", (dir / "summary.json").string()));
+    return j.at(p).get<std::string>();
+}
+
+ComposedRun read_composed_run(const fs::path& dir) {
+    ComposedRun r;
+    r.dir = dir;
+    r.crack_pattern_dir = dir;
+    r.summary = read_run_summary(dir);
+    r.label = run_label(r.summary, dir);
     // A later analysis of the run (`creepdem crack-pattern RUN`, default output) replaces the run's own.
     const fs::path again = dir / "crack_pattern" / "crack_pattern.json";
     if (fs::exists(again)) {
@@ -150,6 +168,15 @@ std::vector<fs::path> compose_runs(const std::vector<fs::path>& run_dirs, const 
     for (const ComposedRun& r : runs) {
         const double ucs = number_at(r.summary, "/results/ucs_Pa");
         titles.push_back(std::isfinite(ucs) ? fmt::format("{} (UCS {:.3g} MPa)", r.label, ucs / 1e6) : r.label);
+    }
+    // Fig. 10's three stages: crack initiation and the peak where every run drew them, and the end.
+    for (const char* moment : {"initiation_cracks.png", "peak_cracks.png"}) {
+        std::vector<fs::path> row;
+        for (const fs::path& d : run_dirs)
+            if (fs::exists(d / "pictures" / moment)) row.push_back(d / "pictures" / moment);
+        if (row.size() != run_dirs.size()) continue;
+        render_side_by_side_png(row, titles, out / moment);
+        written.push_back(out / moment);
     }
     render_side_by_side_png(pictures, titles, out / "final_cracks.png");
     written.push_back(out / "final_cracks.png");

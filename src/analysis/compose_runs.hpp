@@ -3,7 +3,9 @@
 // with the intact specimen for reference). From each run directory it reads history.csv
 // (axial_strain, axial_stress), summary.json and pictures/final_cracks.png, and writes into `out`:
 //   stress_strain.png (+ .gp, .dat)  every run's stress-strain curve in one gnuplot plot
-//   final_cracks.png                 the final crack pictures in one row, titled by run
+//   initiation_cracks.png, peak_cracks.png, final_cracks.png
+//                                    the crack pictures at crack initiation, at the peak (Fig. 10's
+//                                    stages; when every run drew them) and at the end, one row each
 //   crack_rose.png                   the rose diagrams in one row (when every run has crack_rose.png)
 // A run analysed again with `creepdem crack-pattern RUN` contributes that analysis (RUN/crack_pattern/).
 //   figures.csv                      one row per run: UCS, E50, crack totals, main cluster, wings,
@@ -33,6 +35,16 @@ struct ComposedRun {
 /// InputError naming the file when summary.json or history.csv is missing or malformed, or
 /// history.csv lacks the axial_strain/axial_stress columns (not a uniaxial run).
 ComposedRun read_composed_run(const std::filesystem::path& dir);
+
+/// A run directory's summary.json; InputError naming the directory or the file when it is missing,
+/// not JSON or not an object.
+nlohmann::json read_run_summary(const std::filesystem::path& dir);
+/// A run's label: its scenario name, else the directory's name.
+std::string run_label(const nlohmann::json& summary, const std::filesystem::path& dir);
+
+/// The protocol a run directory's summary.json names (results.protocol: "uniaxial", "creep", ...);
+/// InputError naming the file when it is missing, not JSON, or names none.
+std::string read_run_protocol(const std::filesystem::path& dir);
 
 /// One row of figures.csv per run (header first); missing numbers are written nan.
 std::string figures_csv(const std::vector<ComposedRun>& runs);

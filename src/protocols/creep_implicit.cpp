@@ -12,7 +12,9 @@
 
 #include <fmt/format.h>
 
+#include "analysis/creep_displacement.hpp"
 #include "core/error.hpp"
+#include "io/duration_text.hpp"
 #include "protocols/creep.hpp"
 #include "protocols/creep_report.hpp"
 #include "protocols/rock_setup.hpp"
@@ -72,9 +74,11 @@ public:
                 const PhysicalTimeHoldResult& st = stages_.back();
                 if (st.failure) outcome_.fail(*st.failure);
                 test_.snapshot();
-                if (!test_.replaying())
+                if (!test_.replaying()) {
                     write_stage_pictures(world_, options_, sc_.name, st.record, !outcome_.running(), creep_->time(),
                                          PictureReference{ref_x_, ref_y_});
+                    if (test_.pictures() && !st.failure) write_creep_displacement(st);
+                }
                 if (!outcome_.running()) break;
             }
         } catch (const SimulationError& e) {
@@ -86,6 +90,21 @@ public:
     }
 
 private:
+    // The grains' displacement in the hold, from the end of its load change (the paper's Fig. 7b).
+    void write_creep_displacement(const PhysicalTimeHoldResult& st) {
+        const ParticleStore& p = world_.particles();
+        if (st.loaded.x.size() != p.size()) return;
+        analysis::DisplacementField f{p.x, p.y, p.radius, p.x, p.y};
+        for (std::size_t i = 0; i < p.size(); ++i) {
+            f.ux[i] -= st.loaded.x[i];
+            f.uy[i] -= st.loaded.y[i];
+        }
+        analysis::write_creep_displacement(f, options_.dir, static_cast<int>(st.record.index),
+                                           fmt::format("{}: creep displacement in stage {} ({:g} MPa, {})", sc_.name,
+                                                       st.record.index, st.record.stress / 1e6,
+                                                       format_physical_duration(st.record.duration)));
+    }
+
     // Per-stage analysis, the cost figures, summary.json, the plot and the closing lines.
     void report() {
         const HistoryTable& hist = test_.history();

@@ -383,9 +383,11 @@ std::vector<Arrow> pick_arrows(const PictureDisks& d, std::span<const double> ux
 }
 
 /// Draws the arrows and returns the exaggeration factor (arrow length / displacement).
-double draw_arrows(const Canvas& canvas, const std::vector<Arrow>& arrows, double cell, const PictureLayout& lay) {
-    double umax = 0.0;
-    for (const Arrow& a : arrows) umax = std::max(umax, std::hypot(a.ux, a.uy));
+double draw_arrows(const Canvas& canvas, const std::vector<Arrow>& arrows, double cell, const PictureLayout& lay,
+                   double given_max) {
+    double umax = given_max;
+    if (!(umax > 0.0))
+        for (const Arrow& a : arrows) umax = std::max(umax, std::hypot(a.ux, a.uy));
     if (!(umax > 0.0)) return 0.0;
     const double k = 0.9 * cell / umax;  // physical arrow length per metre of displacement
     cairo_t* cr = canvas.cr();
@@ -438,7 +440,8 @@ PictureLayout render_impl(const SpecimenPicture& pic, const std::filesystem::pat
     if (!arrow_ux.empty()) {
         const double mean_r = mean_radius(pic.disks);
         const double cell = std::max(opt.arrow_spacing_radii, 1.0) * mean_r;
-        if (cell > 0.0) arrow_factor = draw_arrows(canvas, pick_arrows(pic.disks, arrow_ux, arrow_uy, cell), cell, lay);
+        if (cell > 0.0) arrow_factor = draw_arrows(canvas, pick_arrows(pic.disks, arrow_ux, arrow_uy, cell), cell, lay,
+                                                 opt.arrow_displacement_max);
     }
     if (opt.show_walls && !pic.walls.empty()) {
         draw_segments(canvas, pic.walls, lay, std::clamp(0.7 * lay.mean_radius_px, 3.0, 8.0), rgb_from_hex(colours::kWall),

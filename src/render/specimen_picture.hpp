@@ -78,6 +78,9 @@ struct PictureOptions {
     // longest 0.9 cell long (lengths are exaggerated; the legend says by how much).
     bool show_arrows = false;
     double arrow_spacing_radii = 8.0;
+    /// Displacement that gets the longest arrow [m] (pictures compared side by side share it); <= 0:
+    /// the largest displacement drawn.
+    double arrow_displacement_max = 0.0;
 
     double scale_bar_m = 0.0;  ///< scale-bar length [m]; <= 0: a round length near 1/4 of the view width
 };

@@ -7,6 +7,7 @@ creepdem_add_tests(creepdem_tests_analysis unit
   test_wing_cracks.cpp
   test_crack_pattern.cpp
   test_crack_log_csv.cpp
+  test_creep_displacement.cpp
   ../render/render_test_main_env.cpp
 )
 target_link_libraries(creepdem_tests_analysis PRIVATE PkgConfig::FONTCONFIG PkgConfig::CAIRO)

@@ -156,6 +156,17 @@ TEST_F(ComposeCli, ComposesCurvesPicturesAndFigures) {
     EXPECT_EQ(c.height, std::max(a.height, b.height) + 48 + 2 * 20);
     EXPECT_GT(png_size(out / "crack_rose.png").width, 0);
     EXPECT_GT(png_size(out / "stress_strain.png").width, 0);
+    // Fig. 10's other stages, where both runs drew them: the same layout rule.
+    for (const char* moment : {"initiation_cracks.png", "peak_cracks.png"}) {
+        if (!fs::exists(dir("full") / "pictures" / moment) || !fs::exists(dir("short") / "pictures" / moment)) {
+            EXPECT_FALSE(fs::exists(out / moment)) << moment;
+            continue;
+        }
+        const PngSize m = png_size(out / moment);
+        EXPECT_EQ(m.width, png_size(dir("full") / "pictures" / moment).width +
+                               png_size(dir("short") / "pictures" / moment).width + 3 * 20) << moment;
+    }
+    EXPECT_TRUE(fs::exists(out / "peak_cracks.png"));  // both runs passed their peak
     // The plot's data file holds both histories, one data line per row.
     std::size_t data_lines = 0;
     for (const auto& row : csv_cells(read_text_file(out / "stress_strain.dat"))) {
@@ -202,6 +213,19 @@ TEST_F(ComposeCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("no pictures/final_cracks.png"), std::string::npos) << r.err;
     EXPECT_EQ(creepdem("compose --out " + out.string(), scratch_->path()).code, 2);  // no run directory
+    // A creep run (its summary names the protocol) without the displacement of a finished hold, a
+    // mix of protocols, and --stage for uniaxial runs.
+    fs::create_directories(dir("creep"));
+    std::ofstream(dir("creep") / "summary.json") << R"({"name": "c", "results": {"protocol": "creep"}})";
+    r = creepdem("compose " + dir("creep").string() + " --out " + out.string(), scratch_->path());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("no creep_displacement/stage1.csv"), std::string::npos) << r.err;
+    r = creepdem("compose " + dir("full").string() + " " + dir("creep").string() + " --out " + out.string(), scratch_->path());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("is a creep run; compose runs of one protocol"), std::string::npos) << r.err;
+    r = creepdem("compose " + dir("full").string() + " --stage 2 --out " + out.string(), scratch_->path());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--stage is for creep runs"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
 }
 

@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/creep_displacement.hpp"
 #include "core/error.hpp"
 #include "io/text_file.hpp"
 #include "protocols/creep.hpp"
@@ -33,12 +34,14 @@ struct RunOutput {
     std::string history;
 };
 
-RunOutput run(const std::string& text, const Specimen& sp, const std::string& tag, int threads) {
+// In a scratch directory of its own, or with pictures in `keep` (which outlives the call).
+RunOutput run(const std::string& text, const Specimen& sp, const std::string& tag, int threads,
+              const std::filesystem::path* keep = nullptr) {
     Scenario sc = parse_scenario(text, tag + ".toml");
     sc.world.threads = threads;
     const test::ScratchDir scratch("protocols");
-    const auto dir = scratch / tag;
-    RecorderOptions o{dir, 10.0, false, false, false, std::nullopt, nullptr};
+    const auto dir = keep ? *keep : scratch / tag;
+    RecorderOptions o{dir, 10.0, false, false, keep != nullptr, std::nullopt, nullptr};
     EXPECT_EQ(run_creep(sc, sp, o), 0);
     return {nlohmann::json::parse(read_text_file(dir / "summary.json")), read_text_file(dir / "history.csv")};
 }
@@ -86,6 +89,47 @@ TEST(CreepImplicitRun, ABondOnlyTwinDoesNotCreepInPhysicalTime) {
     EXPECT_FALSE(r["failed"].get<bool>());
     EXPECT_TRUE(r["explicit_cycles_estimate"].is_null());
     EXPECT_TRUE(r["speed_up_vs_explicit_estimate"].is_null());
+}
+
+TEST(CreepImplicitRun, TheBbmGrainsMoveInTheHoldAndThoseOfTheBondOnlyTwinDoNot) {
+    // The paper's Fig. 7b: each grain's displacement in the hold (analysis/creep_displacement.hpp), for
+    // the BBM specimen and its bond-only twin, composed side by side. The twin's grains can only move by
+    // the difference of two converged equilibria (its creep strain is below 1e-5 of the instantaneous
+    // strain, the test above, where the BBM's exceeds 1e-2): its largest displacement stays below 1e-3
+    // of the BBM's rms one. The BBM's uniform-strain fit is the creep strain seen by the grains; the
+    // platens see it too (summary creep_strain): the two measures differ by the grains near the
+    // platens and the sides (measured: 22 % on this 400-grain specimen, 12 % on the 1,600-grain one),
+    // so 30 %; a wrong reference state or sign is off by 100 % or more. Measured twin ratio: 6e-7.
+    const Specimen sp = test::tiny_rock_specimen();
+    std::string bbm = scenario(1.0);
+    bbm.replace(bbm.find("equilibrium_tolerance = 1e-4\n"), 29, "");
+    std::string pbm = bbm;
+    pbm.replace(pbm.find("creep_group_radius = 0.48e-3"), 28, "creep_group_radius = 1.0");
+    const test::ScratchDir scratch("protocols-kept");  // not run()'s own ("protocols"), which it removes
+    const auto bbm_dir = scratch / "bbm", pbm_dir = scratch / "pbm";
+    const RunOutput b = run(bbm, sp, "bbm", 1, &bbm_dir);
+    run(pbm, sp, "pbm", 1, &pbm_dir);
+    for (const auto& d : {bbm_dir, pbm_dir}) {
+        EXPECT_TRUE(std::filesystem::exists(d / "creep_displacement" / "stage1.csv")) << d;
+        EXPECT_TRUE(std::filesystem::exists(d / "pictures" / "stage1_creep_displacement.png")) << d;
+    }
+    const analysis::DisplacementField fb = analysis::read_displacement_csv(bbm_dir / "creep_displacement" / "stage1.csv");
+    const analysis::DisplacementField fp = analysis::read_displacement_csv(pbm_dir / "creep_displacement" / "stage1.csv");
+    ASSERT_EQ(fb.x.size(), sp.size());
+    double bbm_rms = 0.0, pbm_max = 0.0;
+    for (std::size_t i = 0; i < fb.x.size(); ++i) {
+        bbm_rms += (fb.ux[i] * fb.ux[i] + fb.uy[i] * fb.uy[i]) / static_cast<double>(fb.x.size());
+        pbm_max = std::max(pbm_max, std::hypot(fp.ux[i], fp.uy[i]));
+    }
+    bbm_rms = std::sqrt(bbm_rms);
+    EXPECT_LT(pbm_max, 1e-3 * bbm_rms) << pbm_max << " against " << bbm_rms;
+    const double creep = b.summary["results"]["stages"][0]["creep_strain"].get<double>();
+    const analysis::AffineFit fit = analysis::fit_affine(fb);
+    EXPECT_NEAR(-fit.gyy, creep, 0.3 * creep);
+    const auto written = analysis::compose_creep_displacements({pbm_dir, bbm_dir}, scratch / "compose", {{"PBM", "BBM"}, 0});
+    ASSERT_EQ(written.size(), 3u);
+    for (const auto& f : written) EXPECT_TRUE(std::filesystem::exists(f)) << f;
+    EXPECT_NE(read_text_file(written[2]).find("\n2,BBM,1,"), std::string::npos) << read_text_file(written[2]);
 }
 
 TEST(CreepImplicitRun, RefusesAProblemThatIsNotQuasiStaticAndATimeScale) {

@@ -348,6 +348,7 @@ void PhysicalTimeCreep::finish_load(CreepLoop& loop) {
     h_used_ = 0.0;
     const RockGauges held = sample();
     st.record.held_row = test_.last_row();
+    st.loaded = assembly_positions(world_, rock().top);
     // The creep steps' platen: with the coarse axial correction (fire.hpp), the specimen's axial
     // stiffness measured by this load (stress over strain: secant, from the unloaded start), applied
     // once per elastic transit time.

@@ -59,6 +59,9 @@ struct PhysicalTimeHoldResult {
     std::uint64_t steps = 0, rejected = 0, cycles = 0, load_cycles = 0, cascade_cycles = 0, events = 0;
     std::uint64_t location_solves = 0;       ///< rejected trials that located a bond failure (secant)
     std::uint64_t load_events = 0, load_location_solves = 0;  ///< the same on the load ramp
+    /// The grains at the end of the load change: the hold's instantaneous state, from which its creep
+    /// displacement is measured (the paper's Fig. 7b; record/creep_displacement.hpp).
+    AssemblyPositions loaded;
     // The hold's platen and time limits (internal to the solver).
     FirePlaten platen{0, 0.0};
     double t_end = 0.0, h_max = 0.0, t_event = 0.0;  ///< [s]
@@ -73,19 +76,19 @@ void serialize(Archive& a, FirePlaten& p) {
 }
 
 template <class Archive>
+void serialize(Archive& a, AssemblyPositions& p) {
+    a(p.x, p.y, p.theta);
+    raw(a, p.platen_y);
+}
+
+template <class Archive>
 void serialize(Archive& a, PhysicalTimeHoldResult& r) {
     raw_all(a, r.stop, r.record);
     a(r.failure);
     raw_all(a, r.steps, r.rejected, r.cycles, r.load_cycles, r.cascade_cycles, r.events, r.location_solves, r.load_events,
             r.load_location_solves);
-    a(r.platen);
+    a(r.loaded, r.platen);
     raw_all(a, r.t_end, r.h_max, r.t_event, r.from_stress, r.increment);
-}
-
-template <class Archive>
-void serialize(Archive& a, AssemblyPositions& p) {
-    a(p.x, p.y, p.theta);
-    raw(a, p.platen_y);
 }
 
 class PhysicalTimeCreep {
