@@ -29,6 +29,7 @@ void register_compose(CLI::App& app, Action& action) {
         std::vector<std::string> labels;
         std::string title = "Uniaxial compression";
         int stage = 0;
+        int panel_width = 1100;
     };
     auto opt = std::make_shared<Options>();
     auto* cmd = app.add_subcommand(
@@ -49,6 +50,8 @@ void register_compose(CLI::App& app, Action& action) {
                     "creep runs: the hold (1-based) whose displacement is shown (default: the last one every run held "
                     "to its end)")
         ->check(CLI::PositiveNumber);
+    cmd->add_option("--panel-width", opt->panel_width, "creep runs: width of each run's panel [px], 200 to 4000")
+        ->capture_default_str();
     cmd->callback([&action, opt] {
         action = [opt] {
             std::vector<std::filesystem::path> runs(opt->runs.begin(), opt->runs.end());
@@ -62,9 +65,11 @@ void register_compose(CLI::App& app, Action& action) {
                 analysis::CreepComposeOptions o;
                 o.labels = opt->labels;
                 o.stage = opt->stage;
+                o.panel_width_px = opt->panel_width;
                 written = analysis::compose_creep_displacements(runs, opt->out, o);
             } else {
-                if (opt->stage != 0) throw InputError("compose: --stage is for creep runs");
+                if (opt->stage != 0 || opt->panel_width != 1100)
+                    throw InputError("compose: --stage and --panel-width are for creep runs");
                 analysis::ComposeOptions o;
                 o.labels = opt->labels;
                 o.title = opt->title;

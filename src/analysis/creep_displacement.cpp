@@ -50,7 +50,7 @@ double common_scale(const std::vector<const DisplacementField*>& fields) {
 // Grains coloured by |u| in micrometres, arrows on a given scale; `u_max` (> 0) fixes both so that
 // pictures put side by side compare.
 void render_field(const DisplacementField& f, const std::string& title, const std::string& label, double u_max,
-                  const fs::path& png) {
+                  const fs::path& png, int width_px = PictureOptions{}.width_px) {
     SpecimenPicture pic;
     pic.title = title;
     pic.disks = {f.x, f.y, f.radius, {}, {}};
@@ -58,6 +58,8 @@ void render_field(const DisplacementField& f, const std::string& title, const st
     o.value_label = label;
     o.value_display_scale = 1e6;  // m -> µm: creep displacements are micrometres
     o.show_arrows = true;
+    o.height_px = static_cast<int>(std::lround(static_cast<double>(width_px) * o.height_px / o.width_px));
+    o.width_px = width_px;
     if (u_max > 0.0) {
         o.value_min = 0.0;
         o.value_max = u_max;
@@ -149,6 +151,8 @@ std::vector<fs::path> compose_creep_displacements(const std::vector<fs::path>& r
         throw InputError(fmt::format("compose: --labels has {} entries but {} run directories were given",
                                      options.labels.size(), run_dirs.size()));
     }
+    if (options.panel_width_px < 200 || options.panel_width_px > 4000)
+        throw InputError(fmt::format("compose: --panel-width {} px: expected 200 to 4000", options.panel_width_px));
     int stage = options.stage;
     if (stage <= 0) {  // the last stage every run held to its end
         for (int k = 1;; ++k) {
@@ -193,10 +197,11 @@ std::vector<fs::path> compose_creep_displacements(const std::vector<fs::path>& r
         residual_png.push_back(panels / fmt::format("nonaffine_{}.png", k));
         render_field(fields[k], fmt::format("stage {}: rms |u| {:.3g} µm, max {:.3g}", stage, 1e6 * u.rms, 1e6 * u.max),
                      "|u| in the hold [µm]",
-                     u_max > 0.0 ? u_max : 1e-300, total_png.back());
+                     u_max > 0.0 ? u_max : 1e-300, total_png.back(), options.panel_width_px);
         render_field(fits[k].nonaffine,
                      fmt::format("stage {}: non-affine part, rms {:.3g} µm, max {:.3g}", stage, 1e6 * r.rms, 1e6 * r.max),
-                     "|u - uniform strain| [µm]", r_max > 0.0 ? r_max : 1e-300, residual_png.back());
+                     "|u - uniform strain| [µm]", r_max > 0.0 ? r_max : 1e-300, residual_png.back(),
+                     options.panel_width_px);
         std::string label = labels[k];
         std::replace(label.begin(), label.end(), ',', ';');
         fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{}\n", k + 1, label, stage, fits[k].gxx, fits[k].gyy,

@@ -50,6 +50,7 @@ std::filesystem::path creep_displacement_csv(const std::filesystem::path& run_di
 struct CreepComposeOptions {
     std::vector<std::string> labels;  ///< one per run, or empty: the runs' scenario names
     int stage = 0;                    ///< 1-based; 0: the last stage every run held to its end
+    int panel_width_px = 1100;        ///< each run's panel [px]; its height keeps the pictures' 11:14
 };
 
 /// Several creep runs' hold-`stage` fields side by side, every panel on one colour scale and one

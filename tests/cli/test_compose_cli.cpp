@@ -225,7 +225,7 @@ TEST_F(ComposeCli, BadInputExitsTwoNamingTheProblemAndWritesNothing) {
     EXPECT_NE(r.err.find("is a creep run; compose runs of one protocol"), std::string::npos) << r.err;
     r = creepdem("compose " + dir("full").string() + " --stage 2 --out " + out.string(), scratch_->path());
     EXPECT_EQ(r.code, 2);
-    EXPECT_NE(r.err.find("--stage is for creep runs"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--stage and --panel-width are for creep runs"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
 }
 
