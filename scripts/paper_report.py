@@ -137,6 +137,27 @@ def rate_study():
                 runs[rate][t] = r
     return runs if runs["lab"] else None
 
+def seed_spread(rates):
+    """The intact lab-rate test per seed: {seed: (fast results, lab results or None)}, with the study's own
+    seed-7 runs, from the sweeps lab_rate_seeds_fast/ and lab_rate_seeds_lab/; {} when the fast one is absent."""
+    fast_csv = OUT / "lab_rate_seeds_fast" / "sweep.csv"
+    if not rates or not fast_csv.exists():
+        return {}
+    seeds = {7: (rates["fast"]["ucs_intact"], rates["lab"]["ucs_intact"])}
+    lab_rows = {}
+    lab_csv = OUT / "lab_rate_seeds_lab" / "sweep.csv"
+    if lab_csv.exists():
+        lab_rows = {r["seed"]: r for r in csv.DictReader(open(lab_csv)) if r["status"] == "completed"}
+    for row in csv.DictReader(open(fast_csv)):
+        if row["status"] != "completed":
+            continue
+        fast = summary(OUT / "lab_rate_seeds_fast" / f"point_{int(row['point']):04d}")
+        lab = lab_rows.get(row["seed"])
+        lab = summary(OUT / "lab_rate_seeds_lab" / f"point_{int(lab['point']):04d}") if lab else None
+        seeds[int(row["seed"])] = (fast, lab)
+    return seeds
+
+
 def tension_share(r):
     return r["cracks_tension"] / max(1, r["cracks_tension"] + r["cracks_shear"])
 
@@ -300,7 +321,23 @@ out("| Fig. 7a: the pure PBM specimen shows no creep, the BBM one does | paper s
     "([images/fig7a_bbm_pbm.png](images/fig7a_bbm_pbm.png)) | "
     f"{'yes' if pbm_ratio < 1e-3 and bbm_ratio > 10 * pbm_ratio and not pbm_creep.get('failed') else 'no'} | "
     "`creep_pbm_physical_time/` |")
-out("| Fig. 7b: grain dislocation in BBM, not in PBM (displacement fields) | not drawn yet | not run | issue 16 item 4 |")
+fig7b_csv = OUT / "fig7b" / "creep_displacement.csv"
+if fig7b_csv.exists():
+    f7 = {row["label"]: row for row in csv.DictReader(open(fig7b_csv))}
+    pbm7, bbm7 = f7["PBM"], f7["BBM"]
+    um = lambda row, key: 1e6 * float(row[key])  # m -> µm
+    # Dislocation: the BBM grains move against their neighbourhood (non-affine) by a good part of their
+    # creep displacement, the PBM twin's grains by a vanishing amount.
+    dislocation = um(bbm7, "rms_nonaffine_m") > 1e3 * um(pbm7, "rms_nonaffine_m") and \
+        um(bbm7, "rms_nonaffine_m") > 0.1 * um(bbm7, "rms_u_m")
+    out(f"| Fig. 7b: grain dislocation in BBM, not in PBM (displacement fields) | paper specimen, stage {bbm7['stage']}: "
+        f"in the hold the BBM grains move rms {um(bbm7, 'rms_u_m'):.2g} µm, of it rms {um(bbm7, 'rms_nonaffine_m'):.2g} µm "
+        f"against the specimen's uniform creep strain (non-affine); the PBM twin's grains {um(pbm7, 'rms_u_m'):.1e} µm "
+        f"and {um(pbm7, 'rms_nonaffine_m'):.1e} µm ([images/fig7b_nonaffine.png](images/fig7b_nonaffine.png)) | "
+        f"{'yes' if dislocation else 'no'} | `{OUT}/fig7b/`, `creepdem compose` |")
+else:
+    out("| Fig. 7b: grain dislocation in BBM, not in PBM (displacement fields) | not composed (`creepdem compose` on "
+        "the two paper-size creep runs) | not run | [pictures.md](pictures.md#creep-displacement-the-papers-fig-7b) |")
 quiet = all(s["cracks_formed"] == 0 for s in paper_creep["stages"][:3])
 out("| Fig. 7c: no cracks in attenuated and steady creep; damage causes the accelerated creep at 10 MPa | "
     "paper-size run: cracks per stage " + ", ".join(str(s["cracks_formed"]) for s in paper_creep["stages"])
@@ -365,6 +402,16 @@ else:
 out("")
 
 out("![Fig. 7a](images/fig7a_bbm_pbm.png)")
+thumbnail = OUT / "fig7b" / "thumbnail" / "creep_displacement_nonaffine.png"
+if thumbnail.exists():
+    IMAGES.mkdir(parents=True, exist_ok=True)
+    (IMAGES / "fig7b_nonaffine.png").write_bytes(thumbnail.read_bytes())
+    out("")
+    out("![Fig. 7b](images/fig7b_nonaffine.png)")
+    out("")
+    out("Fig. 7b: each grain's displacement in the 8 MPa hold less the specimen's uniform creep strain (its")
+    out("non-affine part), both specimens on one colour scale ([pictures.md](pictures.md#creep-displacement-the-papers-fig-7b);")
+    out(f"the whole field is `{OUT}/fig7b/creep_displacement.png`).")
 out("")
 
 # crack modes
@@ -479,9 +526,9 @@ for t in TESTS:
 out("")
 out("Fig. 10's pictures at its three stages are drawn by every run: `pictures/initiation_cracks.png`,")
 out("`peak_cracks.png` and `final_cracks.png` (with `*_forces.png` and `*_displacement.png`) under")
-out(f"`{OUT}/shear_law_study/<law>/<test>/`; `compose/` there lays the four tests side by side")
-out("(`stress_strain.png`: Fig. 9's curves; `final_cracks.png`, `crack_rose.png`). They are not copied here")
-out("(1.6 MB each).")
+out(f"`{OUT}/shear_law_study/<law>/<test>/`; `compose/` there lays the four tests side by side, one row per")
+out("stage (`initiation_cracks.png`, `peak_cracks.png`, `final_cracks.png`: Fig. 10; `stress_strain.png`: Fig. 9's")
+out("curves; `crack_rose.png`). They are not copied here (several MB each).")
 out("")
 out("These are loaded at 0.5 /s on the pure parallel-bond specimen, as in the README; the paper loads the")
 out("BBM creep specimen at 0.04 mm/min: that test is the next section.")
@@ -525,9 +572,40 @@ if RATES:
             f"against dynamic ones) and the rate for {100 * (lab['ucs_Pa'] / c['ucs_Pa'] - 1):+.1f} % (the same solver at both rates).")
         out("")
     out("At the lab rate the strength changes by " + ", ".join(f"{TEST_LABEL[t]} {100 * d:+.1f} %" for t, d in zip(RATE_TESTS, du))
-        + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s explicit. Each test is one")
-    out("specimen (seed 7): the spread of the strength over seeds is not measured at this size, so a difference of a")
-    out("few % is not yet a rate effect. E50 moves little because the test lasts less than one Kelvin time of Table 7")
+        + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s explicit (seed 7).")
+    out("")
+    seeds = seed_spread("ucs_intact" in RATES["lab"] and RATES)
+    if seeds:
+        out("The intact test on other specimens (`examples/sweeps/lab_rate_seeds_fast.toml`, `lab_rate_seeds_lab.toml`;")
+        out("each seed is another genesis of the same 50 mm × 100 mm specimen):")
+        out("")
+        out("| seed | UCS at 0.5 /s [MPa] | UCS at 0.04 mm/min [MPa] | change | E50 at 0.5 /s [GPa] | E50 at 0.04 mm/min [GPa] | stop at the lab rate |")
+        out("|---|---|---|---|---|---|---|")
+        for seed, (fast, lab) in sorted(seeds.items()):
+            change = f"{100 * (lab['ucs_Pa'] / fast['ucs_Pa'] - 1):+.1f} %" if lab else "–"
+            lab_ucs = f"{lab['ucs_Pa'] / 1e6:.2f}" if lab else "not run"
+            lab_e = f"{lab['young_modulus_Pa'] / 1e9:.3f}" if lab else "–"
+            out(f"| {seed} | {fast['ucs_Pa'] / 1e6:.2f} | {lab_ucs} | {change} | {fast['young_modulus_Pa'] / 1e9:.3f} | "
+                f"{lab_e} | {lab['stop_reason'] if lab else '–'} |")
+        out("")
+        both = [(f, l) for f, l in seeds.values() if l]
+        fast_ucs = [f["ucs_Pa"] / 1e6 for f, _ in seeds.values()]
+        changes = [100 * (l["ucs_Pa"] / f["ucs_Pa"] - 1) for f, l in both]
+        text = (f"Over the {len(fast_ucs)} specimens the strength at 0.5 /s is {mean_sd(fast_ucs)} MPa")
+        if len(changes) >= 2:
+            m, sd = statistics.mean(changes), statistics.stdev(changes)
+            verdict = ("the rate effect is larger than its spread over specimens" if abs(m) > 2 * sd / math.sqrt(len(changes))
+                       else "the change is within its spread over specimens: not a rate effect at this sample size")
+            text += (f"; the lab rate changes it by {m:+.1f} ± {sd:.1f} % (mean ± sd of {len(changes)} specimens): {verdict}"
+                     " (mean beyond two standard errors).")
+        else:
+            text += "; the lab-rate runs of the other seeds are not finished yet."
+        out(text)
+    else:
+        out("The spread over specimens is not measured yet (`examples/sweeps/lab_rate_seeds_*.toml`), so a difference")
+        out("of a few % is not yet a rate effect.")
+    out("")
+    out("E50 moves little because the test lasts less than one Kelvin time of Table 7")
     out("(2,160 s) and the creep contacts are a minority; with shorter viscous times the rate matters more (the tests")
     out("of [uniaxial-physical-time.md](uniaxial-physical-time.md): viscosities / 10 give a 10 % weaker tiny specimen).")
 else:

@@ -12,12 +12,16 @@
 #                             takes 5-30 min on one core
 #     creep_physical_time/    the paper example examples/paper/creep_physical_time.toml
 #     creep_pbm_physical_time/ its pure parallel-bond twin (no creep group), for Fig. 7a
+#     fig7b/                  `creepdem compose` of the two: the grains' displacement in the 8 MPa hold
 #     lab_rate_study/         the four uniaxial tests on the BBM specimen at 0.5 /s and at 0.04 mm/min in
 #                             physical time (scripts/lab-rate-study.sh)
+#     lab_rate_seeds_fast/, lab_rate_seeds_lab/
+#                             the intact one on three more specimens at both rates (examples/sweeps/lab_rate_seeds_*.toml)
 # Environment: CREEPDEM (the binary; default build/release/creepdem).
 # Cost on this 2-core machine (2026-12-17): the 12 uniaxial runs ~35 min; the 35 small creep runs ~20 min
 # for the 25 with E3 = 1.45 GPa, and 5-30 min each on one core for the 10 with E3 split (the slowest
-# part); the paper-size creep runs ~12 min. Finished runs are kept: a second call rewrites the report in
+# part); the paper-size creep runs ~12 min; the lab-rate study ~1.5 h and its seed sweeps ~1 h on 2 cores.
+# Finished runs are kept: a second call rewrites the report in
 # seconds, an interrupted one (Ctrl-C) resumes where it stopped, and the report shows what has run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -53,5 +57,12 @@ else
   "$bin" run examples/paper/creep_physical_time.toml --set contacts.creep_group_radius=1.0 --out "$dir" --quiet
 fi
 "$bin" crack-pattern "$out/creep_physical_time" --out "$out/creep_physical_time/crack_pattern" > /dev/null  # Fig. 8
+# Fig. 7b: the grains' displacement in the last hold both finished (8 MPa), full size and a thumbnail.
+fig7b=("$out/creep_pbm_physical_time" "$out/creep_physical_time" --labels "PBM,BBM")
+"$bin" compose "${fig7b[@]}" --out "$out/fig7b" > /dev/null
+"$bin" compose "${fig7b[@]}" --out "$out/fig7b/thumbnail" --panel-width 420 > /dev/null
 scripts/lab-rate-study.sh "$out/lab_rate_study"
+# The spread of the intact test's rate effect over three more specimens.
+"$bin" sweep examples/sweeps/lab_rate_seeds_fast.toml --out "$out/lab_rate_seeds_fast" --jobs 2 --quiet
+"$bin" sweep examples/sweeps/lab_rate_seeds_lab.toml --out "$out/lab_rate_seeds_lab" --jobs 2 --quiet
 python3 scripts/paper_report.py "$out" docs/paper-reproduction.md "$(( $(date +%s) - start ))"

@@ -1,7 +1,7 @@
 // Checkpoints as a user meets them (docs/checkpoints.md): a run stopped by SIGINT at a random moment,
 // or killed by SIGKILL after periodic checkpoints, and then `creepdem resume`d, leaves history.csv,
 // cracks.csv and the summary's results byte-identical to those of the same run uninterrupted -- for
-// the uniaxial test and both creep solvers. A checkpoint that is truncated, corrupt, of another format
+// the uniaxial test with both solvers and both creep solvers. A checkpoint that is truncated, corrupt, of another format
 // or build, or whose scenario does not match, is refused with exit 2 and a message that says which.
 #include <gtest/gtest.h>
 
@@ -72,6 +72,14 @@ std::string creep_physical_time() {
            "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n";
 }
 
+// The uniaxial test in physical time (stages/physical_time_strain_ramp.cpp) at a laboratory-like rate:
+// ~180 loading steps with creep between them, bond failures located in time, a cascade at the end.
+std::string uniaxial_physical_time() {
+    return head("ucs_physical_tiny", "creep_group_radius = 0.48e-3\n") + creep_table(1.0) +
+           "[protocol]\nkind = \"uniaxial\"\nstop_fraction = 0.9\nstrain_rate = 1e-5\nsolver = \"implicit\"\n"
+           "strain_increment = 1e-4\nequilibrium_tolerance = 1e-4\n[output]\nhistory_every = 1\n";
+}
+
 // What must not move: the history, the crack log and the summary's results.
 void expect_same_results(const fs::path& a, const fs::path& b) {
     EXPECT_TRUE(slurp(a / "history.csv") == slurp(b / "history.csv")) << "history.csv differs";
@@ -134,6 +142,10 @@ TEST(Checkpoints, ExplicitCreepInterruptedAndResumedGivesTheSameResults) {
 
 TEST(Checkpoints, PhysicalTimeCreepInterruptedAndResumedGivesTheSameResults) {
     interrupt_and_resume(creep_physical_time(), "physical-time creep");
+}
+
+TEST(Checkpoints, PhysicalTimeUniaxialInterruptedAndResumedGivesTheSameResults) {
+    interrupt_and_resume(uniaxial_physical_time(), "physical-time uniaxial");
 }
 
 // A checkpoint to spoil: the uniaxial run stopped at once.
