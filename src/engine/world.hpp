@@ -64,14 +64,21 @@ struct EnergyBalance {
 };
 
 /// One contact, as seen by outputs (VTK, pictures) and protocols.
+/// The bond of a contact: none (a model without bonds), intact, or broken (the model's contact
+/// law goes on without it).
+enum class BondStatus : std::uint8_t { None = 0, Intact = 1, Broken = 2 };
+
 struct ContactView {
     std::uint32_t i, j;    ///< balls (j is the wall index when with_wall)
     bool with_wall;
     std::size_t model;     ///< index in the model list
     double nx, ny;         ///< normal, body 1 -> body 2
     double overlap;        ///< [m]
-    double fn, fs;         ///< normal (compression > 0) and shear force [N]
+    double fn, fs;         ///< normal (compression > 0) and shear force [N]; force on body 2 = fn n + fs t, t = (-ny, nx)
     double cx, cy;         ///< contact point [m]
+    BondStatus bond = BondStatus::None;
+    double failure_ratio = 0.0;  ///< an intact bond's stress over its strength (bond_failure.hpp), 1 at failure [-]
+    double bond_moment = 0.0;    ///< an intact bond's moment on body 2 [N m] (0 for bonds without one)
 };
 
 /// The world over a list of contact models (a std::tuple of ContactModel types). The project's

@@ -122,6 +122,20 @@ double BasicWorld<Models>::mean_contact_force() const {
     return count > 0.0 ? sum / count : 0.0;
 }
 
+namespace detail {
+// A contact's bond as ContactView shows it (the optional model hooks of contact_model.hpp).
+template <class M>
+void describe_bond(const typename M::State& s, ContactView& v) {
+    if constexpr (HasBondState<M>) {
+        v.bond = M::bond_intact(s) ? BondStatus::Intact : BondStatus::Broken;
+        if constexpr (LocatesBondFailure<M>)
+            if (v.bond == BondStatus::Intact) v.failure_ratio = M::failure_ratio(s);
+        if constexpr (HasBondMoment<M>)
+            if (v.bond == BondStatus::Intact) v.bond_moment = M::bond_moment(s);
+    }
+}
+}  // namespace detail
+
 template <class Models>
 void BasicWorld<Models>::for_each_contact(const std::function<void(const ContactView&)>& f, ContactsShown shown) const {
     for_each_table(ball_tables_, [&](auto model, const auto& t) {
@@ -136,10 +150,13 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
             if (s.fn == 0.0 && s.fs == 0.0 && !bond) continue;
             const double nx = dx / dist, ny = dy / dist;
             const double a = p_.radius[i] - 0.5 * overlap;
-            f({i, j, false, model, nx, ny, overlap, s.fn, s.fs, p_.x[i] + a * nx, p_.y[i] + a * ny});
+            ContactView v{i, j, false, model, nx, ny, overlap, s.fn, s.fs, p_.x[i] + a * nx, p_.y[i] + a * ny};
+            detail::describe_bond<M>(s, v);
+            f(v);
         }
     });
     for_each_table(wall_tables_, [&](auto model, const auto& t) {
+        using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto [i, wi] = t.pair[k];
             const auto& s = t.state[k];
@@ -149,7 +166,9 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
             const Vec2 q = closest_point_on_segment(w.p0, w.p1, c);
             const double dist = length(c - q);
             const double nx = (c.x - q.x) / dist, ny = (c.y - q.y) / dist;
-            f({i, wi, true, model, nx, ny, p_.radius[i] - dist, s.fn, s.fs, q.x, q.y});
+            ContactView v{i, wi, true, model, nx, ny, p_.radius[i] - dist, s.fn, s.fs, q.x, q.y};
+            detail::describe_bond<M>(s, v);
+            f(v);
         }
     });
 }

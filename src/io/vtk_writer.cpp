@@ -85,6 +85,25 @@ void append_fields(std::string& out, std::string_view element, const std::vector
     fmt::format_to(std::back_inserter(out), "      </{}>\n", element);
 }
 
+// FieldData string arrays, as vtkXMLWriter writes a vtkStringArray in ascii: the byte values of each
+// string followed by a 0.
+void append_field_data(std::string& out, const std::vector<VtkStringArray>& arrays) {
+    if (arrays.empty()) return;
+    out += "    <FieldData>\n";
+    for (const VtkStringArray& a : arrays) {
+        fmt::format_to(std::back_inserter(out), "      <Array type=\"String\" Name=\"{}\" NumberOfTuples=\"{}\" format=\"ascii\">\n        ",
+                       detail::xml_escape(a.name), a.values.size());
+        for (const std::string& v : a.values) {
+            if (v.find('\0') != std::string::npos)
+                throw std::invalid_argument(fmt::format("VTK string array '{}': a value holds a NUL byte", a.name));
+            for (const char c : v) fmt::format_to(std::back_inserter(out), "{} ", static_cast<unsigned>(static_cast<unsigned char>(c)));
+            out += "0 ";
+        }
+        out += "\n      </Array>\n";
+    }
+    out += "    </FieldData>\n";
+}
+
 std::int32_t checked_int32(std::size_t n) {
     if (n > static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max())) {
         throw std::invalid_argument(fmt::format("VTK file with {} points: more than Int32 connectivity holds", n));
@@ -101,7 +120,7 @@ struct Geometry {
 };
 
 std::string polydata_text(const Geometry& geometry, const std::vector<VtkField>& point_fields, const std::vector<VtkField>& cell_fields,
-                          VtkEncoding encoding) {
+                          const std::vector<VtkStringArray>& field_data, VtkEncoding encoding) {
     const std::size_t num_points = geometry.points.size() / 3;
     const std::int32_t n_points = checked_int32(num_points);
     std::vector<std::int32_t> connectivity(num_points);
@@ -118,10 +137,13 @@ std::string polydata_text(const Geometry& geometry, const std::vector<VtkField>&
     fmt::format_to(std::back_inserter(out),
                    "<?xml version=\"1.0\"?>\n"
                    "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"{}\" header_type=\"UInt32\">\n"
-                   "  <PolyData>\n"
+                   "  <PolyData>\n",
+                   kByteOrder);
+    append_field_data(out, field_data);
+    fmt::format_to(std::back_inserter(out),
                    "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"{}\" NumberOfLines=\"{}\" "
                    "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
-                   kByteOrder, num_points, lines ? 0 : geometry.num_cells, lines ? geometry.num_cells : 0);
+                   num_points, lines ? 0 : geometry.num_cells, lines ? geometry.num_cells : 0);
     append_fields(out, "PointData", point_fields, encoding);
     append_fields(out, "CellData", cell_fields, encoding);
     out += "      <Points>\n";
@@ -160,7 +182,7 @@ std::string particles_vtp_text(const ParticleSnapshot& snapshot, VtkEncoding enc
         geometry.points[3 * i] = snapshot.x[i];
         geometry.points[3 * i + 1] = snapshot.y[i];
     }
-    return polydata_text(geometry, snapshot.fields, {}, encoding);
+    return polydata_text(geometry, snapshot.fields, {}, snapshot.field_data, encoding);
 }
 
 std::string lines_vtp_text(const LineSnapshot& snapshot, VtkEncoding encoding) {
@@ -177,7 +199,7 @@ std::string lines_vtp_text(const LineSnapshot& snapshot, VtkEncoding encoding) {
         geometry.points[6 * i + 3] = snapshot.x1[i];
         geometry.points[6 * i + 4] = snapshot.y1[i];
     }
-    return polydata_text(geometry, {}, snapshot.fields, encoding);
+    return polydata_text(geometry, {}, snapshot.fields, snapshot.field_data, encoding);
 }
 
 void write_particles_vtp(const std::filesystem::path& path, const ParticleSnapshot& snapshot, VtkEncoding encoding) {

@@ -7,7 +7,9 @@
 // followed by the raw little-endian (native) values, header and data encoded as one base64 stream,
 // exactly what VTK's own vtkXMLWriter writes for uncompressed inline binary data. This is exact
 // (no decimal round trip) and about 2.5x smaller and much faster than ASCII. VtkEncoding::Ascii
-// writes the same file with decimal numbers (17 significant digits), for reading by eye.
+// writes the same file with decimal numbers (17 significant digits), for reading by eye. String
+// arrays (FieldData) are always written as vtkXMLWriter's ascii strings: each character's code, each
+// string ended by 0.
 //
 // The writers take plain arrays, not engine types; they check sizes and throw std::invalid_argument
 // on a mismatch (a programming error). Writes are atomic (core/atomic_file.hpp).
@@ -34,6 +36,13 @@ struct VtkField {
     std::variant<std::vector<double>, std::vector<std::int32_t>> values;
 };
 
+/// A named list of strings for the file's FieldData (one per dataset, not per point or cell): the
+/// lookup table of an integer id array, e.g. "model_names" for the contacts' "model".
+struct VtkStringArray {
+    std::string name;
+    std::vector<std::string> values;  ///< without NUL bytes
+};
+
 /// A 3-component field (vx, vy, 0) from two component arrays of equal length: velocity, force.
 [[nodiscard]] VtkField vtk_vector_field(std::string name, std::span<const double> vx, std::span<const double> vy);
 
@@ -42,6 +51,7 @@ struct ParticleSnapshot {
     std::span<const double> x;     ///< centre x [m]
     std::span<const double> y;     ///< centre y [m]
     std::vector<VtkField> fields;  ///< point data, one tuple per particle; include "radius" [m]
+    std::vector<VtkStringArray> field_data;
 };
 
 /// Segments, one line cell each: contacts (centre to centre) or walls.
@@ -49,6 +59,7 @@ struct LineSnapshot {
     std::span<const double> x0, y0;  ///< first end [m]
     std::span<const double> x1, y1;  ///< second end [m]
     std::vector<VtkField> fields;    ///< cell data, one tuple per segment (normal force [N], model id)
+    std::vector<VtkStringArray> field_data;
 };
 
 [[nodiscard]] std::string particles_vtp_text(const ParticleSnapshot& snapshot, VtkEncoding encoding = VtkEncoding::Binary);

@@ -44,9 +44,22 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
                 uy[i] = p.y[i] - y_ref[i];
             }
         }
-        ParticleSnapshot snap{p.x, p.y, {}};
+        // The resultant of the contact forces on each grain (force on body 2 = fn n + fs t, on body 1
+        // its opposite; engine/world.hpp ContactView), summed in the contacts' fixed order.
+        std::vector<double> fx(p.size(), 0.0), fy(p.size(), 0.0);
+        world.for_each_contact([&](const ContactView& c) {
+            const double gx = c.fn * c.nx - c.fs * c.ny, gy = c.fn * c.ny + c.fs * c.nx;
+            if (c.with_wall) {  // the grain is body 2 of a grain-wall contact (normal from the wall)
+                fx[c.i] += gx, fy[c.i] += gy;
+            } else {
+                fx[c.j] += gx, fy[c.j] += gy;
+                fx[c.i] -= gx, fy[c.i] -= gy;
+            }
+        });
+        ParticleSnapshot snap{p.x, p.y, {}, {}};
         snap.fields.push_back({"radius", 1, p.radius});
         snap.fields.push_back(vtk_vector_field("displacement", ux, uy));
+        snap.fields.push_back(vtk_vector_field("contact_force", fx, fy));
         snap.fields.push_back(vtk_vector_field("velocity", p.vx, p.vy));
         snap.fields.push_back({"angular_velocity", 1, p.omega});
         snap.fields.push_back({"group", 1, group});
@@ -54,9 +67,14 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
         write_particles_vtp(dir / files.particles, snap);
     }
     {
-        std::vector<double> x0, y0, x1, y1, fn, fs, nx, ny;
-        std::vector<std::int32_t> model, wall;
+        std::vector<double> x0, y0, x1, y1, fn, fs, nx, ny, fx, fy, ratio, moment;
+        std::vector<std::int32_t> model, wall, bond;
         world.for_each_contact([&](const ContactView& c) {
+            fx.push_back(c.fn * c.nx - c.fs * c.ny);
+            fy.push_back(c.fn * c.ny + c.fs * c.nx);
+            bond.push_back(static_cast<std::int32_t>(c.bond));
+            ratio.push_back(c.failure_ratio);
+            moment.push_back(c.bond_moment);
             nx.push_back(c.nx);
             ny.push_back(c.ny);
             x1.push_back(p.x[c.with_wall ? c.i : c.j]);
@@ -68,12 +86,20 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
             model.push_back(static_cast<std::int32_t>(c.model));
             wall.push_back(c.with_wall ? 1 : 0);
         }, World::ContactsShown::loaded_and_bonds);  // frame 0 shows the bonded network before any force
-        LineSnapshot snap{x0, y0, x1, y1, {}};
+        LineSnapshot snap{x0, y0, x1, y1, {}, {}};
         snap.fields.push_back({"normal_force", 1, fn});
         snap.fields.push_back({"shear_force", 1, fs});
+        snap.fields.push_back(vtk_vector_field("force", fx, fy));
         snap.fields.push_back(vtk_vector_field("normal", nx, ny));
         snap.fields.push_back({"model", 1, model});
         snap.fields.push_back({"with_wall", 1, wall});
+        snap.fields.push_back({"bond_state", 1, bond});
+        snap.fields.push_back({"failure_ratio", 1, ratio});
+        snap.fields.push_back({"bond_moment", 1, moment});
+        // The lookup table of `model`: the name of each model-list entry, in its order.
+        VtkStringArray names{"model_names", {}};
+        for_each_model<ModelList>([&](auto, auto m) { names.values.emplace_back(decltype(m)::type::name); });
+        snap.field_data.push_back(std::move(names));
         write_lines_vtp(dir / files.contacts, snap);
     }
     {
@@ -86,7 +112,7 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
             fx.push_back(w.force.x);
             fy.push_back(w.force.y);
         }
-        LineSnapshot snap{x0, y0, x1, y1, {}};
+        LineSnapshot snap{x0, y0, x1, y1, {}, {}};
         snap.fields.push_back(vtk_vector_field("force", fx, fy));
         write_lines_vtp(dir / files.walls, snap);
     }
@@ -108,7 +134,7 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
             normal_stress.push_back(c.normal_stress);
             type.push_back(static_cast<std::int32_t>(c.type));
         }
-        ParticleSnapshot snap{x, y, {}};
+        ParticleSnapshot snap{x, y, {}, {}};
         snap.fields.push_back({"type", 1, type});
         snap.fields.push_back({"time", 1, time});
         snap.fields.push_back({"step", 1, step});

@@ -69,7 +69,8 @@ struct Particles {
     ParticleSnapshot snapshot() const {
         return ParticleSnapshot{x, y,
                                 {VtkField{"radius", 1, radius}, vtk_vector_field("velocity", vx, vy),
-                                 VtkField{"group", 1, group}}};
+                                 VtkField{"group", 1, group}},
+                                {}};
     }
 };
 
@@ -129,7 +130,7 @@ TEST(VtkWriter, LinesCarryCellDataAndTwoPointsPerSegment) {
     const std::vector<double> x0{0.0, 1.0}, y0{0.0, 1.0}, x1{1.0, 2.0}, y1{0.5, -1.0};
     const std::vector<double> force{10.0, -2.5};
     const std::vector<std::int32_t> model{2, 0};
-    const LineSnapshot lines{x0, y0, x1, y1, {VtkField{"normal_force", 1, force}, VtkField{"model", 1, model}}};
+    const LineSnapshot lines{x0, y0, x1, y1, {VtkField{"normal_force", 1, force}, VtkField{"model", 1, model}}, {}};
     for (const auto encoding : {VtkEncoding::Binary, VtkEncoding::Ascii}) {
         const XmlElement root = test::parse_xml(lines_vtp_text(lines, encoding));
         const XmlElement& piece = root.child("PolyData").child("Piece");
@@ -148,7 +149,7 @@ TEST(VtkWriter, LinesCarryCellDataAndTwoPointsPerSegment) {
 }
 
 TEST(VtkWriter, EmptySnapshotIsWellFormed) {
-    const XmlElement root = test::parse_xml(particles_vtp_text(ParticleSnapshot{{}, {}, {VtkField{"radius", 1, std::vector<double>{}}}}));
+    const XmlElement root = test::parse_xml(particles_vtp_text(ParticleSnapshot{{}, {}, {VtkField{"radius", 1, std::vector<double>{}}}, {}}));
     const XmlElement& piece = root.child("PolyData").child("Piece");
     EXPECT_EQ(piece.attr("NumberOfPoints"), "0");
     EXPECT_TRUE(array_values<double>(find_array(piece.child("PointData"), "radius")).empty());
@@ -157,21 +158,21 @@ TEST(VtkWriter, EmptySnapshotIsWellFormed) {
 
 TEST(VtkWriter, FieldNamesAreXmlEscaped) {
     const std::vector<double> x{0.0}, v{1.0};
-    const XmlElement root = test::parse_xml(particles_vtp_text(ParticleSnapshot{x, x, {VtkField{"a<b & \"c\"", 1, v}}}));
+    const XmlElement root = test::parse_xml(particles_vtp_text(ParticleSnapshot{x, x, {VtkField{"a<b & \"c\"", 1, v}}, {}}));
     EXPECT_NO_THROW(find_array(root.child("PolyData").child("Piece").child("PointData"), "a<b & \"c\""));
 }
 
 TEST(VtkWriter, SizeMismatchesAreRejected) {
     const std::vector<double> two{0.0, 1.0}, three{0.0, 1.0, 2.0};
-    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, three, {}}), std::invalid_argument);
-    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"r", 1, three}}}), std::invalid_argument);
-    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"v", 3, three}}}), std::invalid_argument);
-    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"r", 1, two}, VtkField{"r", 1, two}}}),
+    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, three, {}, {}}), std::invalid_argument);
+    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"r", 1, three}}, {}}), std::invalid_argument);
+    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"v", 3, three}}, {}}), std::invalid_argument);
+    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"r", 1, two}, VtkField{"r", 1, two}}, {}}),
                  std::invalid_argument);
-    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"", 1, two}}}), std::invalid_argument);
-    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"r", 0, std::vector<double>{}}}}),
+    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"", 1, two}}, {}}), std::invalid_argument);
+    EXPECT_THROW((void)particles_vtp_text(ParticleSnapshot{two, two, {VtkField{"r", 0, std::vector<double>{}}}, {}}),
                  std::invalid_argument);
-    EXPECT_THROW((void)lines_vtp_text(LineSnapshot{two, two, two, three, {}}), std::invalid_argument);
+    EXPECT_THROW((void)lines_vtp_text(LineSnapshot{two, two, two, three, {}, {}}), std::invalid_argument);
     EXPECT_THROW((void)vtk_vector_field("v", two, three), std::invalid_argument);
 }
 

@@ -31,14 +31,20 @@ def series(run, name):
     return [run / d.get("file") for d in root.iter("DataSet")]
 
 
-def test_vtk_files_open_in_vtk_with_the_documented_arrays(tmp_path, specimen_dir):
+@pytest.fixture(scope="module")
+def vtk_run(tmp_path_factory, specimen_dir):
+    """One uniaxial run past its peak with a snapshot every 5,000 steps, shared by the tests below."""
     d = tiny_rock(specimen_dir / "tiny.csv")
     d["protocol"]["stop_fraction"] = 0.9
     d["protocol"]["strain_rate"] = 2.0
     d["output"] = {"history_every": 100, "vtk": True, "snapshot_every": 5000}
-    sc = creepdem.scenario_from_dict(d)
-    run = tmp_path / "run"
-    assert creepdem.run_scenario(sc, out_dir=run, pictures=False) == 0
+    run = tmp_path_factory.mktemp("vtk") / "run"
+    assert creepdem.run_scenario(creepdem.scenario_from_dict(d), out_dir=run, pictures=False) == 0
+    return run
+
+
+def test_vtk_files_open_in_vtk_with_the_documented_arrays(vtk_run):
+    run = vtk_run
 
     particles = series(run, "particles.pvd")
     contacts = series(run, "contacts.pvd")
@@ -80,3 +86,62 @@ def test_vtk_files_open_in_vtk_with_the_documented_arrays(tmp_path, specimen_dir
         assert k["time"][i] == float(row["time"])
         assert k["normal_stress"][i] == float(row["normal_stress"])
     assert read(cracks[0]).GetNumberOfPoints() == 0
+
+
+def test_contact_arrays_name_their_model_carry_the_bond_and_sum_to_the_grain_forces(vtk_run):
+    """The contacts' model ids resolve through the file's own lookup table (FieldData "model_names"), the
+    force vector is fn n + fs t (t = n turned +90°), bonds are intact (1, failure ratio in [0, 1)) or
+    broken (2), and each grain's contact_force is the sum of the forces of its contacts in the contacts
+    file (body 2 gets +F, body 1 -F), matched by their exact end points: an independent summation."""
+    run = vtk_run
+    frames = list(zip(series(run, "particles.pvd"), series(run, "contacts.pvd")))
+    numpy = pytest.importorskip("numpy")
+    saw_broken = False
+    for particles_file, contacts_file in frames[1:]:  # frame 0: the network before any force
+        net = read(contacts_file)
+        names = net.GetFieldData().GetAbstractArray("model_names")
+        assert [names.GetValue(k) for k in range(names.GetNumberOfValues())] == \
+            ["linear", "parallel_bond", "burgers", "smooth_joint"]
+        c = arrays(net, "cell")
+        n, fn, fs = c["normal"], c["normal_force"], c["shear_force"]
+        expected = numpy.stack([fn * n[:, 0] - fs * n[:, 1], fn * n[:, 1] + fs * n[:, 0]], axis=1)
+        assert numpy.abs(c["force"][:, :2] - expected).max() <= 1e-12 * max(1.0, numpy.abs(expected).max())
+        bonded = c["model"] == 1
+        assert set(c["bond_state"][bonded]) <= {1, 2} and set(c["bond_state"][~bonded]) == {0}
+        intact = c["bond_state"] == 1
+        assert intact.any()
+        assert (c["failure_ratio"][intact] >= 0).all() and (c["failure_ratio"][intact] < 1).all()
+        assert (c["failure_ratio"][~intact] == 0).all() and (c["bond_moment"][~intact] == 0).all()
+        saw_broken |= bool((c["bond_state"] == 2).any())
+
+        grains = read(particles_file)
+        xy = numpy_support.vtk_to_numpy(grains.GetPoints().GetData())[:, :2]
+        index = {(x, y): i for i, (x, y) in enumerate(map(tuple, xy))}
+        ends = numpy_support.vtk_to_numpy(net.GetPoints().GetData())[:, :2]
+        total = numpy.zeros((len(xy), 2))
+        for k in range(net.GetNumberOfCells()):
+            f = c["force"][k, :2]
+            total[index[tuple(ends[2 * k + 1])]] += f  # body 2: the grain of a grain-wall contact
+            if not c["with_wall"][k]:
+                total[index[tuple(ends[2 * k])]] -= f
+        got = arrays(grains, "point")["contact_force"][:, :2]
+        assert numpy.abs(got - total).max() <= 1e-9 * numpy.abs(c["force"]).max()
+    assert saw_broken  # the test runs past the peak: broken bonds still in contact are shown as such
+
+
+def test_the_vtk_pictures_example_redraws_the_run_from_its_vtk_files(vtk_run):
+    """examples/python/vtk_pictures.py needs only VTK and matplotlib: it draws both pictures and counts the
+    cracks of the last frame, which are the run's (summary.json, counted by creepdem)."""
+    import json
+    import pathlib
+    import subprocess
+    import sys
+
+    pytest.importorskip("matplotlib")
+    script = pathlib.Path(__file__).parents[2] / "examples" / "python" / "vtk_pictures.py"
+    r = subprocess.run([sys.executable, str(script), str(vtk_run)], capture_output=True, text=True, check=False)
+    assert r.returncode == 0, r.stderr
+    counts = json.loads((vtk_run / "summary.json").read_text())["cracks"]
+    assert f"cracks: {counts['tension']} tension / {counts['shear']} shear" in r.stdout, r.stdout
+    for name in ["cracks.png", "forces.png"]:
+        assert (vtk_run / "vtk_pictures" / name).stat().st_size > 10_000, name

@@ -65,6 +65,12 @@ concept HasBondState = requires(const typename M::State& s) {
     { M::bond_intact(s) } -> std::same_as<bool>;
 };
 
+/// A bond that carries a moment (the parallel bond's M_bar), shown in the VTK contacts [N m].
+template <class M>
+concept HasBondMoment = HasBondState<M> && requires(const typename M::State& s) {
+    { M::bond_moment(s) } -> std::convertible_to<double>;
+};
+
 /// Bond failures located in time by the physical-time creep solver: how close the bond is to breaking
 /// (>= 1 exactly when update() breaks it) and a break made now, in the mode nearer its strength.
 template <class M>

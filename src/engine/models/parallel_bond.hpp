@@ -148,6 +148,7 @@ struct ParallelBondModel {
     static double friction_energy(const State& s) { return LinearModel::friction_energy(s.linear); }
     static double fracture_energy(const State& s) { return s.failure.fracture_energy; }
     static bool bond_intact(const State& s) { return s.bonded; }
+    static double bond_moment(const State& s) { return s.bond_moment; }  ///< M_bar on body 2 [N m]
     /// Every stiffness and modulus of the linear part and the bond times `factor` (calibration).
     static void scale_moduli(Params& p, double factor) {
         LinearModel::scale_moduli(p.linear, factor);
