@@ -1,6 +1,7 @@
 #include "protocols/settle.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -59,6 +60,19 @@ int run_settle(const Scenario& scenario, World& world, const RecorderOptions& op
     nlohmann::json results = {{"protocol", "settle"},
                               {"stop_reason", stop_reason},
                               {"unbalanced_ratio", world.unbalanced_force_ratio()}};
+    // A settle that ran out of time or steps before its own equilibrium target: its deposit is still
+    // moving, which the user should know before building on it.
+    const double ratio = world.unbalanced_force_ratio();
+    if (stop_reason != "equilibrium" && p.stop_unbalanced_ratio > 0.0 && !(ratio < p.stop_unbalanced_ratio)) {
+        const std::string now = std::isfinite(ratio) ? fmt::format("at {:.3g}", ratio)
+                                                     : "infinite (grains pushed by gravity, no contact carrying force)";
+        const std::string w = fmt::format(
+            "the settle stopped on {} with the unbalanced ratio {}, above its target stop_unbalanced_ratio = {:g}: "
+            "the assembly is not in equilibrium; raise {} (or the damping)",
+            stop_reason, now, p.stop_unbalanced_ratio, stop_reason == "duration" ? "duration" : "max_steps");
+        results["warnings"] = {w};
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
     // Deposit height: the highest disk top, a number a user checks at a glance.
     const auto& pp = world.particles();
     double top = -std::numeric_limits<double>::infinity();

@@ -54,6 +54,13 @@ TEST(RunCli, GravityDepositWritesHistorySummaryAndParaViewFiles) {
     EXPECT_EQ(summary["particles"], 2000);
     EXPECT_EQ(summary["steps"], 3000);
     EXPECT_EQ(summary["results"]["stop_reason"], "max_steps");
+    // 3,000 steps do not settle the deposit to the example's own target (stop_unbalanced_ratio): said.
+    const auto& ratio = summary["results"]["unbalanced_ratio"];  // null: infinite, the grains still fall
+    EXPECT_TRUE(ratio.is_null() || ratio.get<double>() > 5e-3) << ratio;
+    ASSERT_EQ(summary["results"]["warnings"].size(), 1u);
+    EXPECT_NE(summary["results"]["warnings"][0].get<std::string>().find("above its target stop_unbalanced_ratio = 0.005"),
+              std::string::npos) << summary["results"]["warnings"];
+    EXPECT_NE(r.err.find("warning: the settle stopped on max_steps"), std::string::npos) << r.err;
     EXPECT_EQ(summary["scenario"]["text"], slurp(kExample));
     for (const char* f : {"particles.pvd", "contacts.pvd", "walls.pvd", "vtk/particles_000000.vtp", "vtk/particles_000001.vtp"}) {
         EXPECT_TRUE(fs::exists(out / f)) << f;
