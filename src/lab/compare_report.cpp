@@ -16,8 +16,8 @@ std::string compare_table(const SimCurve& sim, const StagedCurve& lab, const Com
     t += fmt::format("creepdem compare: simulation {} vs laboratory {}\n", sim.source, lab.curve.source);
     t += describe_stages(lab);
     t += fmt::format("  time shift applied to the simulation: {:.6g} h; {} lab row(s) compared, {} outside the "
-                     "simulated span\n",
-                     res.time_shift / 3600.0, res.rows.size(), res.rows_outside);
+                     "simulated span, {} during the simulation's load steps\n",
+                     res.time_shift / 3600.0, res.rows.size(), res.rows_outside, res.rows_in_load_steps);
     for (const StageErrors& e : res.stages) {
         t += fmt::format("    stage {} ({:.4g} MPa, {} rows): average relative error {}, max {}, rms {:.3e}\n", e.stage,
                          e.stress / 1e6, e.stats.count, percent_text(e.stats.mean_relative), percent_text(e.stats.max_relative),
@@ -39,6 +39,7 @@ nlohmann::json compare_json(const SimCurve& sim, const StagedCurve& lab, const C
     j["time_shift_s"] = res.time_shift;
     j["rows_compared"] = res.rows.size();
     j["rows_outside_simulation"] = res.rows_outside;
+    j["rows_in_load_steps"] = res.rows_in_load_steps;
     j["overall"] = error_json(res.overall, lab);
     j["average_relative_error_percent"] = json_number(100.0 * res.overall.mean_relative);
     j["max_relative_error_percent"] = json_number(100.0 * res.overall.max_relative);

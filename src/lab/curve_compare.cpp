@@ -48,6 +48,30 @@ SimCurve parse_sim_history(std::string_view text, std::string_view source) {
     if (sim.has_stages && !stage1_found) {
         throw InputError(fmt::format("{}: no row with stage >= 1; expected the history of a creep run", source));
     }
+    if (sim.has_stages && table.has_column("axial_stress")) {
+        // When each stage reached its load (see the header): the first row within 1 % of the median.
+        const auto stress = table.column("axial_stress");
+        std::vector<std::vector<std::size_t>> rows_of;
+        for (std::size_t r = 0; r < table.num_rows(); ++r) {
+            if (!(stage[r] >= 1.0) || !std::isfinite(stress[r])) continue;
+            const auto k = static_cast<std::size_t>(stage[r]);
+            if (rows_of.size() < k) rows_of.resize(k);
+            rows_of[k - 1].push_back(r);
+        }
+        sim.stage_loaded_time.assign(rows_of.size(), std::numeric_limits<double>::quiet_NaN());
+        for (std::size_t k = 0; k < rows_of.size(); ++k) {
+            if (rows_of[k].empty()) continue;
+            std::vector<double> s;
+            for (std::size_t r : rows_of[k]) s.push_back(stress[r]);
+            std::nth_element(s.begin(), s.begin() + static_cast<std::ptrdiff_t>(s.size() / 2), s.end());
+            const double held = s[s.size() / 2];
+            for (std::size_t r : rows_of[k])
+                if (std::abs(stress[r] - held) <= 0.01 * std::abs(held)) {
+                    sim.stage_loaded_time[k] = t[r];
+                    break;
+                }
+        }
+    }
     if (sim.time.size() < 2) throw InputError(fmt::format("{}: need at least two distinct times", source));
     return sim;
 }
@@ -75,9 +99,16 @@ CompareResult compare_curves(const SimCurve& sim, const StagedCurve& lab, Alignm
     for (const LabStage& st : lab.stages) {
         std::vector<double> lab_e, sim_e;
         std::size_t first_compared = 0;
+        const auto k = static_cast<std::size_t>(st.number);
+        const double loaded = k >= 1 && k <= sim.stage_loaded_time.size() ? sim.stage_loaded_time[k - 1]
+                                                                           : std::numeric_limits<double>::quiet_NaN();
         for (std::size_t r = st.first_row; r <= st.last_row; ++r) {
             if (c.time[r] < t_first || c.time[r] > t_last) {
                 ++res.rows_outside;
+                continue;
+            }
+            if (std::isfinite(loaded) && c.time[r] - res.time_shift < loaded) {
+                ++res.rows_in_load_steps;
                 continue;
             }
             const double e = interpolate(sim.time, sim.strain, c.time[r] - res.time_shift);

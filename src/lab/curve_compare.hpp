@@ -10,6 +10,13 @@
 // that row just before raising the load). Alignment::None compares the time axes as they are.
 // Laboratory rows outside the simulated time span (a simulation that failed or stopped early) are
 // not compared and are counted.
+//
+// Load steps: the simulation raises each stage's load over a finite time (an explicit run's servo
+// ramp; a physical-time run's is instantaneous). Laboratory rows of stage k before the simulation
+// has reached that load, the first history row of stage k whose axial_stress is within 1 % of the
+// stage's held stress (the median of its rows), are not compared either: they would measure the
+// ramp, not the creep (up to 100 % error on the first row). They are counted as rows_in_load_steps.
+// Without an axial_stress column every stage row is compared.
 
 #include <cstddef>
 #include <filesystem>
@@ -27,6 +34,8 @@ struct SimCurve {
     std::vector<double> strain;  ///< axial strain [-]
     double stage1_start = 0.0;   ///< [s], see the header; 0 without a stage column
     bool has_stages = false;
+    /// Per stage k >= 1 (index k - 1): when the simulation reached its load [s]; NaN where unknown.
+    std::vector<double> stage_loaded_time;
 };
 
 /// Reads a history.csv (needs physical_time and axial_strain; stage optional). Rows of equal time
@@ -41,6 +50,7 @@ struct CompareResult {
     std::vector<double> sim_at_lab;     ///< interpolated strain at every lab row (NaN where not compared)
     std::vector<std::size_t> rows;      ///< lab rows compared (stage rows inside the simulated span)
     std::size_t rows_outside = 0;       ///< stage rows beyond the simulated span
+    std::size_t rows_in_load_steps = 0; ///< stage rows before the simulation reached the stage's load
     ErrorStats overall;
     std::vector<StageErrors> stages;    ///< stages with at least one compared row
 };

@@ -52,6 +52,40 @@ TEST(CurveCompare, ThreePercentLargerSimulationGivesThreePercentEverywhere) {
     EXPECT_NEAR(res.overall.mean_relative, 0.03, 1e-10);
 }
 
+TEST(CurveCompare, LabRowsDuringTheSimulationsLoadStepAreNotCompared) {
+    // The simulation of the test above with an axial_stress column, and a load ramp over the first
+    // `ramp` rows of each stage: stress and strain at half their held values there. Those rows are the
+    // ramp, not the creep: skipped and counted; every other row still shows exactly the 3 %.
+    const StagedCurve lab = test::staged(test::three_stage_test(test::burgers_truth()));
+    const std::size_t ramp = 3;
+    std::string text = "physical_time,stage,axial_stress,axial_strain\n";
+    const LabCurve& c = lab.curve;
+    text += fmt::format("{:.17g},0,0,0\n", c.time[lab.stages[0].first_row]);
+    for (const LabStage& st : lab.stages)
+        for (std::size_t r = st.first_row; r <= st.last_row; ++r) {
+            const double f = r < st.first_row + ramp ? 0.5 : 1.0;
+            text += fmt::format("{:.17g},{},{:.17g},{:.17g}\n", c.time[r], st.number, f * st.stress, f * 1.03 * c.strain[r]);
+        }
+    const SimCurve sim = parse_sim_history(text, "history.csv");
+    ASSERT_EQ(sim.stage_loaded_time.size(), lab.stages.size());
+    for (std::size_t k = 0; k < lab.stages.size(); ++k)
+        EXPECT_EQ(sim.stage_loaded_time[k], c.time[lab.stages[k].first_row + ramp]) << k;
+    const CompareResult res = compare_curves(sim, lab, Alignment::None);
+    EXPECT_EQ(res.rows_in_load_steps, ramp * lab.stages.size());
+    for (const auto& s : res.stages) EXPECT_NEAR(s.stats.max_relative, 0.03, 1e-12) << "stage " << s.stage;
+    // Without the stress column the ramp rows are compared, and the first one shows 48.5 %.
+    std::string no_stress;
+    for (std::size_t a = 0, b; a < text.size(); a = b + 1) {
+        b = text.find('\n', a);
+        std::string line = text.substr(a, b - a);
+        const std::size_t c1 = line.find(',', line.find(',') + 1), c2 = line.find(',', c1 + 1);
+        no_stress += line.substr(0, c1) + line.substr(c2) + "\n";
+    }
+    const CompareResult all = compare_curves(parse_sim_history(no_stress, "h.csv"), lab, Alignment::None);
+    EXPECT_EQ(all.rows_in_load_steps, 0u);
+    EXPECT_NEAR(all.stages[0].stats.max_relative, 1.0 - 0.5 * 1.03, 1e-12);
+}
+
 TEST(CurveCompare, InterpolatesLinearlyBetweenSimulationSamples) {
     const std::vector<double> x = {0.0, 1.0, 3.0};
     const std::vector<double> y = {0.0, 2.0, 10.0};
