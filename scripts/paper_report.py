@@ -409,7 +409,9 @@ if thumbnail.exists():
     out("")
     out("![Fig. 7b](images/fig7b_nonaffine.png)")
     out("")
-    out("Fig. 7b: each grain's displacement in the 8 MPa hold less the specimen's uniform creep strain (its")
+    k7 = int(next(csv.DictReader(open(fig7b_csv)))["stage"])
+    out(f"Fig. 7b: each grain's displacement in the {paper_creep['stages'][k7 - 1]['stress_Pa'] / 1e6:g} MPa hold (stage {k7}) "
+        "less the specimen's uniform creep strain (its")
     out("non-affine part), both specimens on one colour scale ([pictures.md](pictures.md#creep-displacement-the-papers-fig-7b);")
     out(f"the whole field is `{OUT}/fig7b/creep_displacement.png`).")
 out("")

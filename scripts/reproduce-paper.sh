@@ -60,7 +60,7 @@ fi
 # Fig. 7b: the grains' displacement in the last hold both finished (8 MPa), full size and a thumbnail.
 fig7b=("$out/creep_pbm_physical_time" "$out/creep_physical_time" --labels "PBM,BBM")
 "$bin" compose "${fig7b[@]}" --out "$out/fig7b" > /dev/null
-"$bin" compose "${fig7b[@]}" --out "$out/fig7b/thumbnail" --panel-width 420 > /dev/null
+"$bin" compose "${fig7b[@]}" --out "$out/fig7b/thumbnail" --panel-width 340 > /dev/null
 scripts/lab-rate-study.sh "$out/lab_rate_study"
 # The spread of the intact test's rate effect over three more specimens.
 "$bin" sweep examples/sweeps/lab_rate_seeds_fast.toml --out "$out/lab_rate_seeds_fast" --jobs 2 --quiet

@@ -195,11 +195,11 @@ std::vector<fs::path> compose_creep_displacements(const std::vector<fs::path>& r
         titles.push_back(labels[k]);
         total_png.push_back(panels / fmt::format("total_{}.png", k));
         residual_png.push_back(panels / fmt::format("nonaffine_{}.png", k));
-        render_field(fields[k], fmt::format("stage {}: rms |u| {:.3g} µm, max {:.3g}", stage, 1e6 * u.rms, 1e6 * u.max),
+        render_field(fields[k], fmt::format("stage {}: rms |u| {:.3g} µm", stage, 1e6 * u.rms),
                      "|u| in the hold [µm]",
                      u_max > 0.0 ? u_max : 1e-300, total_png.back(), options.panel_width_px);
         render_field(fits[k].nonaffine,
-                     fmt::format("stage {}: non-affine part, rms {:.3g} µm, max {:.3g}", stage, 1e6 * r.rms, 1e6 * r.max),
+                     fmt::format("stage {} non-affine: rms {:.3g} µm", stage, 1e6 * r.rms),
                      "|u - uniform strain| [µm]", r_max > 0.0 ? r_max : 1e-300, residual_png.back(),
                      options.panel_width_px);
         std::string label = labels[k];
