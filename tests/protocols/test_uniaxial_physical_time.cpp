@@ -6,7 +6,7 @@
 //    steps of the real masses) that must agree;
 //  - at a rate whose test lasts several viscous times the creep contacts relax while they are loaded,
 //    so the specimen is softer: the rate dependence the explicit test cannot show;
-//  - the result is the same for 1 and 2 threads, bit for bit.
+//  - (the same bits at 1 and 2 threads: the checkpoint test of this solver, tests/cli/test_checkpoint_cli.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,8 +76,8 @@ TEST(UniaxialPhysicalTime, AgreesWithTheExplicitTestWhenFastAndIsSofterWhenSlow)
     EXPECT_LT(e_slow, 0.99 * e_imp);
     EXPECT_LT(s_slow, s_imp);
     EXPECT_GT(one.results["physical_time_s"].get<double>(), 100.0);
-    const RunOutput two = run(slow, "slow_t2", 2);
-    EXPECT_EQ(one.history, two.history);  // threads: the same bits
+    // The same bits at 2 threads: Checkpoints.PhysicalTimeUniaxialInterruptedAndResumedGivesTheSameResults
+    // resumes a run of this solver at 2 threads and compares it with the 1-thread one byte for byte.
 }
 
 }  // namespace
