@@ -18,7 +18,7 @@ void write_strain_time_png(const HistoryTable& history, const std::vector<StageM
     plot.x_label = "physical time [h]";
     plot.y_label = "axial strain [%]";
     plot.y2_label = "cracks [-]";
-    plot.key_position = "left center";  // the stage labels sit along the top
+    plot.key_position = "tmargin center horizontal";  // above the plot: no stage step or crack count is covered
     Series strain, cracks;
     strain.label = "axial strain";
     strain.color = "black";

@@ -319,7 +319,7 @@ void write_plot(const SweepDef& def, const std::vector<PointOutcome>& outcomes, 
     LinePlot plot;
     plot.title = fmt::format("{}: {} against {}", def.file.stem().string(), *def.plot_y, *def.plot_x);
     plot.x_label = decade == 0 ? *def.plot_x : fmt::format("{} [1e{}]", *def.plot_x, decade);
-    plot.key_position = "left top";
+    plot.key_position = "tmargin center horizontal";  // points can be anywhere: the key above the plot
     plot.y_label = *def.plot_y;
     plot.series = {s};
     render_png(plot, png);
