@@ -230,6 +230,12 @@ void read_specimen(TableReader& t, Scenario& s) {
         gd.radius_min = g->number_or("radius_min", gd.radius_min, Range::positive());
         gd.radius_max = g->number_or("radius_max", gd.radius_max, Range::positive());
         if (gd.radius_max < gd.radius_min) g->fail("radius_max", "must be >= radius_min");
+        // The packing cannot place a grain in a box narrower than it (dense_packing.cpp): refused here,
+        // at the key, rather than as a failed run.
+        for (const auto& [key, size] : {std::pair{"width", gd.width}, std::pair{"height", gd.height}})
+            if (!(size > 2.0 * gd.radius_max))
+                g->fail(key, fmt::format("{:g} m holds no grain: expected more than 2 x radius_max = {:g} m",
+                                         size, 2.0 * gd.radius_max));
         gd.density = g->number_or("density", gd.density, Range::positive());
         gd.porosity = g->number_or("porosity", gd.porosity, {0.05, 0.6, false, false});
         gd.effective_modulus = g->number_or("effective_modulus", gd.effective_modulus, Range::positive());

@@ -33,6 +33,36 @@ TEST(RunnableChecks, TooManyDisksForTheRegionAreRefusedSayingHowManyFit) {
     EXPECT_NE(e.find("about 412 fit"), std::string::npos) << e;
 }
 
+TEST(RunnableChecks, AGenesisBoxThatHoldsNoGrainIsRefusedAtItsKey) {
+    // Before: the packing failed with "the box is smaller than one disk" (exit 1, no key, no place).
+    const std::string specimen = R"(name = "g"
+[simulation]
+timestep = "auto"
+[specimen]
+file = "g.csv"
+[specimen.genesis]
+width = 0.0009
+height = 0.02
+radius_min = 0.2e-3
+radius_max = 0.5e-3
+[contacts.ball_ball]
+model = "linear"
+effective_modulus = 1.45e9
+[protocol]
+kind = "uniaxial"
+strain_rate = 0.5
+)";
+    try {
+        parse_scenario(specimen, "g.toml");
+        ADD_FAILURE() << "a 0.9 mm box for 1 mm grains was accepted";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("g.toml:7:9: [specimen.genesis] width: 0.0009 m holds no grain: expected more "
+                                             "than 2 x radius_max = 0.001 m"),
+                  std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(parse_scenario(specimen, "g.toml", {"specimen.genesis.width=0.002"}));
+}
+
 TEST(RunnableChecks, ValuesOutOfScaleForRockGiveLocatedWarnings) {
     EXPECT_TRUE(parse_scenario(kDisks, "disks.toml").warnings.empty());
     const Scenario s = parse_scenario(kDisks, "disks.toml", {"contacts.ball_ball.effective_modulus=1450"});
