@@ -309,7 +309,8 @@ by_creep_in_5 = bool(f) and stage == 5 and (
     f.get("time_in_stage_s", 0.0) >= LOAD_STEP_FRACTION * paper_creep["stages"][stage - 1]["duration_s"])
 out(f"| — at the paper's size, calibrated split | {text} | {'yes' if by_creep_in_5 else 'no'} | "
     "`examples/paper/creep_physical_time.toml` |")
-fifth, n = paper_size_outcome.get(paper_key, (0, 0))
+out(f"| — at the paper's size, calibrated split, other specimens | {outcome_text_in(paper_size_outcome, default_key)} | "
+    f"{outcome_match_in(paper_size_outcome, default_key)} | [The creep group](#the-creep-group) |")
 out(f"| — at the paper's size, the paper's 0.45 mm split | {outcome_text_in(paper_size_outcome, paper_key)} | "
     f"{outcome_match_in(paper_size_outcome, paper_key)} | [The creep group](#the-creep-group) |")
 draw_fig7a(IMAGES / "fig7a_bbm_pbm.png")
@@ -487,8 +488,8 @@ if incomplete:
         if r["status"] == "failed":
             out(f"point {r['point']} (seed {r['seed']}): {r.get('reason') or 'no reason recorded'}.")
     out("")
-out("The paper's specimen (50 mm × 100 mm, ~10,000 grains), five seeds of the paper's split")
-out("(`examples/sweeps/creep_group_paper_size.toml`), and the paper example itself (seed 7, 0.485 mm):")
+out("The paper's specimen (50 mm × 100 mm, ~10,000 grains), five seeds each of the paper's split and the calibrated")
+out("one (`examples/sweeps/creep_group_paper_size.toml`), and the paper example itself (seed 7, 0.485 mm):")
 out("")
 out("| group radius | rule | Table 7's E3 | runs | failure stages | hours into the stage (creep failures) | creep 2 MPa [%] | 4 MPa | 6 MPa | 8 MPa |")
 out("|---|---|---|---|---|---|---|---|---|---|")
@@ -503,8 +504,16 @@ out("")
 small_default = paper_outcome.get(default_key, (0, 0))
 out(f"On the small specimen the calibrated 0.485 mm reproduces the paper's outcome in {small_default[0]} of "
     f"{small_default[1]} seeds: it is a calibration target for one specimen, not a prediction, and the rows")
-out("above are its spread. Paper-size seed statistics of the calibrated split are not run yet (about 10 min")
-out("per run).")
+big_default = paper_size_outcome.get(default_key, (0, 0))
+big_paper = paper_size_outcome.get(paper_key, (0, 0))
+if big_default[1]:
+    out(f"above are its spread. At the paper's size it does in {big_default[0]} of {big_default[1]} other specimens "
+        "(seed 7, the example, is the one it was checked on).")
+else:
+    out("above are its spread. Its paper-size seed statistics are not run yet (about 26 min per run on one core).")
+if big_paper[1]:
+    out(f"The paper's own 0.45 mm split at the paper's size reproduces it in {big_paper[0]} of {big_paper[1]} specimens; "
+        "the failure stages above say where it fails instead.")
 out("")
 
 # Figs 9-10
