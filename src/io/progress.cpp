@@ -61,7 +61,7 @@ std::string ProgressReporter::plain_line(std::string_view tail) const {
 std::string ProgressReporter::eta_text(double now) const {
     const double elapsed = now - start_s_;
     if (!(done_work_ < total_work_)) return "0s";
-    if (!(done_work_ > 0.0) || !(elapsed > 0.0)) return "--";
+    if (!eta_known_ || !(done_work_ > 0.0) || !(elapsed > 0.0)) return "--";
     return format_duration((total_work_ - done_work_) * elapsed / done_work_);
 }
 
@@ -79,7 +79,7 @@ void ProgressReporter::draw_bar(double now, bool final) {
     std::string line = fmt::format("\r[{}] [{}{}] {:3}%", label_, std::string(static_cast<std::size_t>(filled), '#'),
                                    std::string(static_cast<std::size_t>(width - filled), '-'), percent);
     if (!extra_.empty()) line += fmt::format(" {}", extra_);
-    if (elapsed > 0.0) line += fmt::format("  {}/s", format_rate(done_work_ / elapsed));
+    if (options_.show_rate && elapsed > 0.0) line += fmt::format("  {}/s", format_rate(done_work_ / elapsed));
     line += final ? fmt::format(" done in {}", format_duration(elapsed)) : fmt::format(" ETA {}", eta_text(now));
     // Blank out what a longer previous line left behind ('\r' only moves the cursor).
     const std::size_t length = line.size();
@@ -90,9 +90,10 @@ void ProgressReporter::draw_bar(double now, bool final) {
     bar_open_ = !final;
 }
 
-void ProgressReporter::update(double done_work, std::string_view extra_text) {
+void ProgressReporter::update(double done_work, std::string_view extra_text, bool eta_known) {
     if (finished_) return;
     done_work_ = done_work;
+    eta_known_ = eta_known;
     extra_.assign(extra_text);
     const double now = options_.clock();
     if (terminal_) {

@@ -9,7 +9,8 @@
 //   [run] 42% step 420000/1000000 ETA 3m12s
 // finish() prints the closing line (elapsed time instead of the ETA) in both modes.
 //
-// The ETA assumes the average rate since construction holds for the rest of the run.
+// The ETA assumes the average rate since construction holds for the rest of the run; a caller that
+// cannot know where its run ends yet says so (update's eta_known), and the ETA reads "--".
 
 #include <cstdio>
 #include <optional>
@@ -26,6 +27,7 @@ struct ProgressOptions {
     std::optional<bool> terminal;          ///< overrides isatty(fileno(stream)) when set
     SecondsClock clock = steady_seconds;   ///< wall clock [s]
     int bar_width = 24;                    ///< characters inside the bar's brackets
+    bool show_rate = true;                 ///< the work done per second (off where the work is a fraction)
 };
 
 class ProgressReporter {
@@ -38,8 +40,9 @@ public:
     ProgressReporter& operator=(const ProgressReporter&) = delete;
 
     /// Records `done_work` and prints if the throttle allows. `extra_text` (e.g. "step 420/1000")
-    /// goes after the percentage; it is kept for finish().
-    void update(double done_work, std::string_view extra_text = {});
+    /// goes after the percentage; it is kept for finish(). `eta_known` false: the end of the run is not
+    /// known yet (a test that stops after a peak it has not reached), so the ETA reads "--".
+    void update(double done_work, std::string_view extra_text = {}, bool eta_known = true);
 
     /// Prints the closing line once (later calls do nothing): last percentage, extra text (this one
     /// or the last update's) and the elapsed time.
@@ -66,6 +69,7 @@ private:
     bool finished_ = false;
     std::size_t last_bar_length_ = 0;
     double done_work_ = 0.0;
+    bool eta_known_ = true;
     std::string extra_;
 };
 

@@ -32,7 +32,11 @@ RunRecorder::RunRecorder(const Scenario& scenario, const World& world, RecorderO
       start_s_(steady_seconds()) {
     prepare_output_directory(options_.dir);
     if (options_.vtk) prepare_output_directory(options_.dir / "vtk");
-    if (options_.progress) progress_ = std::make_unique<ProgressReporter>(scenario.name, 1.0);
+    if (options_.progress) {
+        ProgressOptions po;
+        po.show_rate = false;  // the work is a fraction of the test: a rate of it per second says nothing
+        progress_ = std::make_unique<ProgressReporter>(scenario.name, 1.0, stderr, po);
+    }
 }
 
 double RunRecorder::elapsed_seconds() const { return steady_seconds() - start_s_; }
@@ -126,8 +130,8 @@ void RunRecorder::mark_suspect(const std::string& reason) {
 
 void RunRecorder::flush_history() { flusher_.flush(history_, options_.dir / "history.csv"); }
 
-void RunRecorder::progress(double fraction, const std::string& text) {
-    if (progress_) progress_->update(fraction, text);
+void RunRecorder::progress(double fraction, const std::string& text, bool eta_known) {
+    if (progress_) progress_->update(fraction, text, eta_known);
 }
 
 void RunRecorder::finish(const World& world, const std::string& status, const nlohmann::json& results,

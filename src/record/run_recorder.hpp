@@ -47,7 +47,7 @@ public:
     /// One VTK snapshot of the world (particles, contacts, walls), added to the .pvd series.
     void snapshot(const World& world);
     /// Progress as a fraction in [0, 1] with a short text ("step 1200, t = 0.01 s").
-    void progress(double fraction, const std::string& text);
+    void progress(double fraction, const std::string& text, bool eta_known = true);
 
     /// Writes history.csv, the .pvd files and summary.json. `status` is "completed", "stopped",
     /// "interrupted" or "failed"; `results` is the protocol's own part of the summary.

@@ -93,6 +93,19 @@ TEST_F(ProgressTest, LogIntervalIsConfigurableAndEtaFormatsHours) {
     EXPECT_EQ(output(), "[creep] 1% ETA 1h39m00s\n");
 }
 
+TEST_F(ProgressTest, AnUnknownEndShowsNoEtaAndTheRateCanBeLeftOut) {
+    auto o = options(true);
+    o.bar_width = 10;
+    o.show_rate = false;
+    ProgressReporter progress("ucs", 1.0, file.get(), std::move(o));
+    now += 1.0;
+    progress.update(0.02, "strain 0.1%", false);  // before the peak: where the test stops is not known
+    EXPECT_EQ(output(), "\r[ucs] [----------]   2% strain 0.1% ETA --");
+    now += 1.0;
+    progress.update(0.5, "s", true);  // 50 % in 2 s: 2 s to go, and no "/s" rate of a fraction
+    EXPECT_NE(output().find("\r[ucs] [#####-----]  50% s ETA 2s"), std::string::npos) << output();
+}
+
 TEST_F(ProgressTest, FinishPrintsOnceWithElapsedTime) {
     ProgressReporter progress("run", 200.0, file.get(), options());
     now += 3.0;

@@ -220,9 +220,9 @@ void LabTest::sample_if_new() {
     if (history().num_rows() == 0 || last_.step != rock_.world.step_count()) sample();
 }
 
-void LabTest::progress(double stage_fraction, const std::string& text) {
+void LabTest::progress(double stage_fraction, const std::string& text, bool eta_known) {
     if (replaying()) return;
-    recorder_.progress(std::clamp(progress_first_ + progress_width_ * stage_fraction, 0.0, 1.0), text);
+    recorder_.progress(std::clamp(progress_first_ + progress_width_ * stage_fraction, 0.0, 1.0), text, eta_known);
 }
 
 void LabTest::set_value(std::string_view name, double value) {

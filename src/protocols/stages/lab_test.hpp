@@ -93,7 +93,8 @@ public:
         if (!replaying()) recorder_.snapshot(rock_.world);
     }
     /// Progress of the running stage in [0, 1], mapped into the span set_progress_span gave it.
-    void progress(double stage_fraction, const std::string& text);
+    /// `eta_known` false: where the stage ends is not known yet (ProgressReporter::update).
+    void progress(double stage_fraction, const std::string& text, bool eta_known = true);
     /// The part [first, first + width] of the whole test's progress that the next stages cover.
     void set_progress_span(double first, double width) { progress_first_ = first; progress_width_ = width; }
 

@@ -146,10 +146,12 @@ StrainRampResult PhysicalTimeCreep::strain_ramp(const StrainRamp& stage, const P
         const double strain = g.axial_strain, stress = g.axial_stress;
         const bool new_peak = book_ramp_sample(r, g, world_.crack_counts().total());
         if (observer) observer({world_, g, new_peak, r});
-        test_.progress(std::min(1.0, strain / stage.max_strain),
+        const RampProgress at = ramp_progress(stage, r, strain, stress);
+        test_.progress(at.fraction,
                        fmt::format("physical time {}, strain {:.4g}% stress {:.4g} MPa, cracks {}, cycles {}",
                                    format_physical_duration(t_), 100 * strain, stress / 1e6, world_.crack_counts().total(),
-                                   total_cycles_));
+                                   total_cycles_),
+                       at.end_known);
         if (runaway) {
             r.stop = RampStop::Cascade;
             break;

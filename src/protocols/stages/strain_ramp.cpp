@@ -41,6 +41,17 @@ std::optional<RampStop> ramp_stop_at(const StrainRamp& stage, const StrainRampRe
     return std::nullopt;
 }
 
+RampProgress ramp_progress(const StrainRamp& stage, const StrainRampResult& r, double strain, double stress) {
+    const double of_max = std::clamp(strain / stage.max_strain, 0.0, 1.0);
+    if (!(stage.stop_fraction > 0.0)) return {of_max, true};  // only max_strain ends it
+    const double drop = r.peak_stress > 0.0 && strain > r.strain_at_peak
+                            ? (r.peak_stress - stress) / ((1.0 - stage.stop_fraction) * r.peak_stress)
+                            : 0.0;
+    if (!(drop >= 0.05)) return {of_max, false};  // the peak may still be ahead
+    const double end = std::min(stage.max_strain, r.strain_at_peak + (strain - r.strain_at_peak) / std::min(drop, 1.0));
+    return {std::clamp(strain / end, 0.0, 1.0), true};
+}
+
 StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampObserver& observer) {
     if (auto done = test.replayed_result<StrainRampResult>()) return *done;
     RockWorld& rock = test.rock();
@@ -70,9 +81,11 @@ StrainRampResult strain_ramp(LabTest& test, const StrainRamp& stage, const RampO
             const double strain = g.axial_strain, stress = g.axial_stress;
             const bool new_peak = book_ramp_sample(r, g, world.crack_counts().total());
             if (observer) observer({world, g, new_peak, r});
-            test.progress(std::min(1.0, strain / stage.max_strain),
+            const RampProgress at = ramp_progress(stage, r, strain, stress);
+            test.progress(at.fraction,
                           fmt::format("strain {:.3g}% stress {:.3g} MPa cracks {}", 100 * strain, stress / 1e6,
-                                      world.crack_counts().total()));
+                                      world.crack_counts().total()),
+                          at.end_known);
             if (const auto stop = ramp_stop_at(stage, r, g)) {
                 r.stop = *stop;
                 break;

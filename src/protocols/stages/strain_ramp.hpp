@@ -40,6 +40,17 @@ struct StrainRampResult {
     std::size_t first_row = 0, last_row = 0;  ///< history rows: the one before the stage, its last
 };
 
+/// How far a strain ramp is towards its stop, for the progress line: the fraction and whether it is
+/// known. A ramp that stops after its peak (stop_fraction > 0) cannot know its end before the peak
+/// is behind it: until then the fraction is that of max_strain and the end is unknown. Past the peak,
+/// the stress has dropped a share d of the way to stop_fraction x peak; taken as linear in strain,
+/// the stop comes at strain_at_peak + (strain - strain_at_peak) / d (or max_strain, if sooner).
+struct RampProgress {
+    double fraction = 0.0;
+    bool end_known = false;
+};
+RampProgress ramp_progress(const StrainRamp& stage, const StrainRampResult& r, double strain, double stress);
+
 /// What an observer sees at each of the stage's history samples.
 struct RampSample {
     const World& world;
