@@ -487,6 +487,20 @@ if incomplete:
     for r in incomplete:
         if r["status"] == "failed":
             out(f"point {r['point']} (seed {r['seed']}): {r.get('reason') or 'no reason recorded'}.")
+        elif r["status"] == "interrupted":
+            # Where it stood: the last history row of the point (stage, physical time, strain, stress).
+            run_dir = OUT / "creep_group_study" / f"point_{int(r['point']):04d}"
+            rows = list(csv.DictReader(open(run_dir / "history.csv"))) if (run_dir / "history.csv").exists() else []
+            if rows:
+                last = rows[-1]
+                wall = json.loads((run_dir / "summary.json").read_text()).get("wall_clock_s", float("nan"))
+                out(f"point {r['point']} (seed {r['seed']}): interrupted after {wall / 60:.0f} min of wall clock at "
+                    f"{float(last['physical_time']):.4g} s of physical time in stage {last['stage']}, axial strain "
+                    f"{100 * float(last['axial_strain']):.3g} % at {float(last['axial_stress']) / 1e6:.3g} MPa, creep steps "
+                    f"of {float(last['step_h']):.3g} s"
+                    + ("; steps below 1e-4 of the 24 h stage: the physical-time solver stalled on a specimen that "
+                       "flows at constant load (an open item of its step control), not a result" if
+                       float(last['step_h']) < 1e-4 * 86400.0 else "") + ".")
     out("")
 out("The paper's specimen (50 mm × 100 mm, ~10,000 grains), five seeds each of the paper's split and the calibrated")
 out("one (`examples/sweeps/creep_group_paper_size.toml`), and the paper example itself (seed 7, 0.485 mm):")
