@@ -516,6 +516,11 @@ out("| 0.485 mm (example, seed 7) | either | E3 each (1.45 GPa) | 1/1 | "
     + " | ".join(f"{100 * s['creep_strain']:.3g}" for s in paper_creep["stages"][:4]) + " |")
 out("")
 small_default = paper_outcome.get(default_key, (0, 0))
+for r in paper_size_rows:
+    if r["status"] == "failed":
+        out(f"Paper-size point {r['point']} (seed {r['seed']}, {float(r['contacts.creep_group_radius']) * 1e3:g} mm) stopped "
+            f"without a result: {r.get('reason') or 'no reason recorded'}")
+        out("")
 out(f"On the small specimen the calibrated 0.485 mm reproduces the paper's outcome in {small_default[0]} of "
     f"{small_default[1]} seeds: it is a calibration target for one specimen, not a prediction, and the rows")
 big_default = paper_size_outcome.get(default_key, (0, 0))
@@ -621,8 +626,9 @@ if RATES:
             m, sd = statistics.mean(changes), statistics.stdev(changes)
             verdict = ("the rate effect is larger than its spread over specimens" if abs(m) > 2 * sd / math.sqrt(len(changes))
                        else "the change is within its spread over specimens: not a rate effect at this sample size")
-            text += (f"; the lab rate changes it by {m:+.1f} ± {sd:.1f} % (mean ± sd of {len(changes)} specimens): {verdict}"
-                     " (mean beyond two standard errors).")
+            weaker = sum(1 for c in changes if c < 0)
+            text += (f"; the lab rate changes it by {m:+.1f} ± {sd:.1f} % (mean ± sd of {len(changes)} specimens, weaker in "
+                     f"{weaker} of them): {verdict} (mean beyond two standard errors).")
         else:
             text += "; the lab-rate runs of the other seeds are not finished yet."
         out(text)
