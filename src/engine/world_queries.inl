@@ -16,8 +16,15 @@ std::size_t BasicWorld<Models>::contact_count() const {
 
 template <class Models>
 std::size_t BasicWorld<Models>::active_contact_count() const {
+    // The contacts for_each_contact shows (ContactsShown::loaded), counted without their geometry and
+    // bond views: a history row samples this every time.
     std::size_t count = 0;
-    for_each_contact([&](const ContactView&) { ++count; });
+    auto count_loaded = [&](auto, const auto& t) {
+        for (std::size_t k = 0; k < t.size(); ++k)
+            if (t.state[k].fn != 0.0 || t.state[k].fs != 0.0) ++count;
+    };
+    for_each_table(ball_tables_, count_loaded);
+    for_each_table(wall_tables_, count_loaded);
     return count;
 }
 
