@@ -28,14 +28,6 @@ double number_at(const nlohmann::json& j, const char* pointer) {
     return v.is_number() ? v.get<double>() : kNan;
 }
 
-/// Commas and line breaks would break the CSV row: replaced by ';' and ' '.
-std::string csv_text(std::string s) {
-    for (char& c : s) {
-        if (c == ',') c = ';';
-        if (c == '\n' || c == '\r') c = ' ';
-    }
-    return s;
-}
 
 /// Gnuplot colours of the curves, in run order (the first is black: the intact reference, if given first).
 const char* curve_colour(std::size_t k) {
@@ -44,6 +36,14 @@ const char* curve_colour(std::size_t k) {
 }
 
 }  // namespace
+
+std::string csv_text(std::string s) {
+    for (char& c : s) {
+        if (c == ',') c = ';';
+        if (c == '\n' || c == '\r') c = ' ';
+    }
+    return s;
+}
 
 nlohmann::json read_run_summary(const fs::path& dir) {
     const fs::path summary = dir / "summary.json";

@@ -39,6 +39,8 @@ ComposedRun read_composed_run(const std::filesystem::path& dir);
 /// A run directory's summary.json; InputError naming the directory or the file when it is missing,
 /// not JSON or not an object.
 nlohmann::json read_run_summary(const std::filesystem::path& dir);
+/// Text for one CSV field: commas and line breaks, which would break the row, become ';' and ' '.
+std::string csv_text(std::string s);
 /// A run's label: its scenario name, else the directory's name.
 std::string run_label(const nlohmann::json& summary, const std::filesystem::path& dir);
 

@@ -202,9 +202,7 @@ std::vector<fs::path> compose_creep_displacements(const std::vector<fs::path>& r
                      fmt::format("stage {} non-affine: rms {:.3g} µm", stage, 1e6 * r.rms),
                      "|u - uniform strain| [µm]", r_max > 0.0 ? r_max : 1e-300, residual_png.back(),
                      options.panel_width_px);
-        std::string label = labels[k];
-        std::replace(label.begin(), label.end(), ',', ';');
-        fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{}\n", k + 1, label, stage, fits[k].gxx, fits[k].gyy,
+        fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{}\n", k + 1, csv_text(labels[k]), stage, fits[k].gxx, fits[k].gyy,
                        0.5 * (fits[k].gxy + fits[k].gyx), u.max, u.rms, r.max, r.rms);
     }
     std::vector<fs::path> written = {out / "creep_displacement.png", out / "creep_displacement_nonaffine.png",

@@ -35,43 +35,23 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
     const ParticleStore& p = world.particles();
     SnapshotFiles files{vtk_snapshot_name("particles", index), vtk_snapshot_name("contacts", index),
                         vtk_snapshot_name("walls", index), vtk_snapshot_name("cracks", index)};
-    {
-        std::vector<std::int32_t> group(p.group.begin(), p.group.end()), id(p.id.begin(), p.id.end());
-        std::vector<double> ux(p.size(), 0.0), uy(p.size(), 0.0);
-        if (x_ref.size() == p.size() && y_ref.size() == p.size()) {
-            for (std::size_t i = 0; i < p.size(); ++i) {
-                ux[i] = p.x[i] - x_ref[i];
-                uy[i] = p.y[i] - y_ref[i];
-            }
-        }
-        // The resultant of the contact forces on each grain (force on body 2 = fn n + fs t, on body 1
-        // its opposite; engine/world.hpp ContactView), summed in the contacts' fixed order.
-        std::vector<double> fx(p.size(), 0.0), fy(p.size(), 0.0);
-        world.for_each_contact([&](const ContactView& c) {
-            const double gx = c.fn * c.nx - c.fs * c.ny, gy = c.fn * c.ny + c.fs * c.nx;
-            if (c.with_wall) {  // the grain is body 2 of a grain-wall contact (normal from the wall)
-                fx[c.i] += gx, fy[c.i] += gy;
-            } else {
-                fx[c.j] += gx, fy[c.j] += gy;
-                fx[c.i] -= gx, fy[c.i] -= gy;
-            }
-        });
-        ParticleSnapshot snap{p.x, p.y, {}, {}};
-        snap.fields.push_back({"radius", 1, p.radius});
-        snap.fields.push_back(vtk_vector_field("displacement", ux, uy));
-        snap.fields.push_back(vtk_vector_field("contact_force", fx, fy));
-        snap.fields.push_back(vtk_vector_field("velocity", p.vx, p.vy));
-        snap.fields.push_back({"angular_velocity", 1, p.omega});
-        snap.fields.push_back({"group", 1, group});
-        snap.fields.push_back({"id", 1, id});
-        write_particles_vtp(dir / files.particles, snap);
-    }
+    // The resultant of the contact forces on each grain, summed over the contacts below in their
+    // fixed order (the particles' contact_force).
+    std::vector<double> grain_fx(p.size(), 0.0), grain_fy(p.size(), 0.0);
     {
         std::vector<double> x0, y0, x1, y1, fn, fs, nx, ny, fx, fy, ratio, moment;
         std::vector<std::int32_t> model, wall, bond;
         world.for_each_contact([&](const ContactView& c) {
-            fx.push_back(c.fn * c.nx - c.fs * c.ny);
-            fy.push_back(c.fn * c.ny + c.fs * c.nx);
+            // The force on body 2 (engine/world.hpp ContactView): fn n + fs t; body 1 gets its opposite.
+            const double gx = c.fn * c.nx - c.fs * c.ny, gy = c.fn * c.ny + c.fs * c.nx;
+            fx.push_back(gx);
+            fy.push_back(gy);
+            if (c.with_wall) {  // the grain is body 2 of a grain-wall contact (normal from the wall)
+                grain_fx[c.i] += gx, grain_fy[c.i] += gy;
+            } else {
+                grain_fx[c.j] += gx, grain_fy[c.j] += gy;
+                grain_fx[c.i] -= gx, grain_fy[c.i] -= gy;
+            }
             bond.push_back(static_cast<std::int32_t>(c.bond));
             ratio.push_back(c.failure_ratio);
             moment.push_back(c.bond_moment);
@@ -101,6 +81,25 @@ SnapshotFiles write_world_vtk(const World& world, const std::filesystem::path& d
         for_each_model<ModelList>([&](auto, auto m) { names.values.emplace_back(decltype(m)::type::name); });
         snap.field_data.push_back(std::move(names));
         write_lines_vtp(dir / files.contacts, snap);
+    }
+    {
+        std::vector<std::int32_t> group(p.group.begin(), p.group.end()), id(p.id.begin(), p.id.end());
+        std::vector<double> ux(p.size(), 0.0), uy(p.size(), 0.0);
+        if (x_ref.size() == p.size() && y_ref.size() == p.size()) {
+            for (std::size_t i = 0; i < p.size(); ++i) {
+                ux[i] = p.x[i] - x_ref[i];
+                uy[i] = p.y[i] - y_ref[i];
+            }
+        }
+        ParticleSnapshot snap{p.x, p.y, {}, {}};
+        snap.fields.push_back({"radius", 1, p.radius});
+        snap.fields.push_back(vtk_vector_field("displacement", ux, uy));
+        snap.fields.push_back(vtk_vector_field("contact_force", grain_fx, grain_fy));
+        snap.fields.push_back(vtk_vector_field("velocity", p.vx, p.vy));
+        snap.fields.push_back({"angular_velocity", 1, p.omega});
+        snap.fields.push_back({"group", 1, group});
+        snap.fields.push_back({"id", 1, id});
+        write_particles_vtp(dir / files.particles, snap);
     }
     {
         std::vector<double> x0, y0, x1, y1, fx, fy;
