@@ -26,6 +26,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// The state went non-finite (a blow-up). Who catches it knows what was integrating (the explicit
+/// loop, an equilibrium solve, a physical-time stage) and says what to change; `particle` is the grain's
+/// id (-1: none).
+class BlowUpError : public SimulationError {
+public:
+    BlowUpError(const std::string& what, long long particle) : SimulationError(what), particle_(particle) {}
+    [[nodiscard]] long long particle() const { return particle_; }
+
+private:
+    long long particle_;
+};
+
 [[noreturn]] void assertion_failed(const char* expr, const char* file, int line);
 
 }  // namespace creepdem

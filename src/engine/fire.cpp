@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "engine/deterministic_sum.hpp"
 #include "engine/servo.hpp"
@@ -187,7 +189,20 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         std::copy(p.vx.begin(), p.vx.end(), vx0.begin());
         std::copy(p.vy.begin(), p.vy.end(), vy0.begin());
         std::copy(p.omega.begin(), p.omega.end(), w0.begin());
-        world.step();  // F(x): v += dt F/m, x += dt v (walls move with their velocity)
+        try {
+            world.step();  // F(x): v += dt F/m, x += dt v (walls move with their velocity)
+        } catch (const BlowUpError& e) {
+            // The World's own message blames the explicit timestep, which a solve does not use.
+            throw BlowUpError(
+                fmt::format("the equilibrium solve (FIRE) diverged after {} cycles: particle {} has a non-finite "
+                            "velocity. A solve takes its own steps, at most the automatic timestep estimate {:g} s "
+                            "([simulation] timestep does not apply to it); it diverges when the assembly moves "
+                            "too far within a solve (a collapse, or a grain flung out of a breaking cluster). "
+                            "Check the load against the specimen's strength; if it persists, lower "
+                            "[simulation] timestep_safety",
+                            r.cycles, e.particle(), dt_max),
+                e.particle());
+        }
         world.set_time(saved_time);  // the clock stands still in a solve: cracks logged in it carry this time
         ++r.cycles;
         if (has_move) {

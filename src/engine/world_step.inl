@@ -271,12 +271,12 @@ void BasicWorld<Models>::integrate() {
     if (bad) {
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (!std::isfinite(vx[i] + vy[i] + w[i])) {
-                throw SimulationError(fmt::format(
+                throw BlowUpError(fmt::format(
                     "particle {} has a non-finite velocity at step {} (t = {:g} s): the assembly blew up. "
                     "The timestep {:g} s is probably too large for the contact stiffness (critical estimate "
                     "{:g} s): use timestep = \"auto\" or lower timestep_safety, or check for huge overlaps "
                     "in the initial state.",
-                    p_.id[i], steps_, time_, dt_, critical_dt_));
+                    p_.id[i], steps_, time_, dt_, critical_dt_), static_cast<long long>(p_.id[i]));
             }
         }
     }

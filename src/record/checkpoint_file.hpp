@@ -22,7 +22,7 @@
 
 namespace creepdem {
 
-inline constexpr std::uint32_t kCheckpointFormat = 1;
+inline constexpr std::uint32_t kCheckpointFormat = 2;  // 2: step control remembers failed solves
 
 /// When and where a run saves itself.
 struct CheckpointPolicy {

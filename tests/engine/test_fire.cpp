@@ -11,10 +11,14 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <limits>
+#include <string>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "core/error.hpp"
 
 #include "engine/fire.hpp"
 #include "engine/world.hpp"
@@ -219,6 +223,37 @@ TEST(Fire, IsBitIdenticalForOneAndTwoThreads) {
     EXPECT_EQ(std::memcmp(p1.y.data(), p2.y.data(), p1.size() * sizeof(double)), 0);
     EXPECT_EQ(std::memcmp(p1.theta.data(), p2.theta.data(), p1.size() * sizeof(double)), 0);
     EXPECT_EQ(y1, y2);
+}
+
+// A state that goes non-finite is reported by what was integrating it: the explicit loop names its
+// timestep (the usual cause there), an equilibrium solve says that it diverged and that the explicit
+// timestep does not apply to it (a physical-time run that blew up was once told to use timestep =
+// "auto", which it already did). A NaN inverse mass stands in for the divergence.
+TEST(Fire, ABlowUpInASolveIsReportedAsTheSolvesAndNamesTheGrain) {
+    Specimen s;
+    build(s, 6, 6, 5);
+    const std::size_t victim = 17;
+    const long long id = s.world.particles().id[victim];
+    s.world.particles().inv_mass[victim] = std::numeric_limits<double>::quiet_NaN();
+    try {
+        fire_relax(s.world, FireSettings{}, FirePlaten{s.top, -5e6 * s.width});
+        ADD_FAILURE() << "a NaN state must stop the solve";
+    } catch (const BlowUpError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(e.particle(), id);
+        EXPECT_NE(what.find("equilibrium solve (FIRE) diverged"), std::string::npos) << what;
+        EXPECT_NE(what.find("particle " + std::to_string(id) + " "), std::string::npos) << what;
+        EXPECT_EQ(what.find("timestep = \"auto\""), std::string::npos) << what;
+    }
+    Specimen t;
+    build(t, 6, 6, 5);
+    t.world.particles().inv_mass[victim] = std::numeric_limits<double>::quiet_NaN();
+    try {
+        t.world.step();
+        ADD_FAILURE() << "a NaN state must stop the explicit loop";
+    } catch (const BlowUpError& e) {
+        EXPECT_NE(std::string(e.what()).find("timestep = \"auto\""), std::string::npos) << e.what();
+    }
 }
 
 }  // namespace

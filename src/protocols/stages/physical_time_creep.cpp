@@ -225,6 +225,7 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
             h *= factor;
         };
         if (!r.converged) {
+            loop.failed_steps.failed(h);
             reject(0.5);
             if (h < std::min(h_min_, st.t_event))
                 fail(st, CreepFailureKind::NoEquilibrium, fmt::format("cannot re-equilibrate (FIRE did not converge at h = {:.3g} s)", h));
@@ -257,6 +258,7 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
         ++st.steps;
         h_used_ = h;
         cycles_step_ = r.cycles;
+        loop.failed_steps.accept();
         if (event) {
             ++st.events;
             break_bonds_due(world_, ratios_before, ratios_after, h, st.t_event);
@@ -275,7 +277,7 @@ void PhysicalTimeCreep::creep_steps(CreepLoop& loop) {
             previous_positions = positions_before;
             h_previous = h;
             have_previous = true;
-            h = std::clamp(h * growth, h_min_, st.h_max);
+            h = loop.failed_steps.limit(std::clamp(h * growth, h_min_, st.h_max));
             // Bond proximity (PSC, Potyondy 2007): aim the next step at the first bond's failure time
             // at its present rate, a little past it, so the next trial brackets it.
             h = std::min(h, bonds.time_to_failure + 0.5 * st.t_event);
@@ -297,11 +299,18 @@ PhysicalTimeHoldResult PhysicalTimeCreep::hold(double stress, double duration) {
     if (auto done = test_.replayed_result<PhysicalTimeHoldResult>()) return *done;
     CreepLoop loop;
     if (!test_.resumed(loop)) start_hold(loop, stress, duration);
-    if (loop.loading) {
-        ramp_load(loop);
-        finish_load(loop);
+    try {
+        if (loop.loading) {
+            ramp_load(loop);
+            finish_load(loop);
+        }
+        creep_steps(loop);
+    } catch (const BlowUpError& e) {  // where in the test it happened, and that a checkpoint is there
+        throw BlowUpError(fmt::format("stage {} ({:g} MPa), {} at physical time {}: {}", loop.st.record.index,
+                                      target_ / 1e6, loop.loading ? "in the load change" : "in a creep step or its cascade",
+                                      format_physical_duration(t_), e.what()),
+                          e.particle());
     }
-    creep_steps(loop);
     PhysicalTimeHoldResult& st = loop.st;
     st.record.last_row = test_.last_row();
     st.record.cracks_after = world_.crack_counts().total();

@@ -26,6 +26,7 @@
 #include <nlohmann/json.hpp>
 
 #include "protocols/creep_report.hpp"
+#include "protocols/failed_step_memory.hpp"
 #include "protocols/implicit_creep.hpp"
 #include "protocols/load_ramp_locator.hpp"
 #include "protocols/stages/lab_test.hpp"
@@ -147,6 +148,7 @@ private:
         bool have_previous = false;
         std::vector<ViscousSample> previous_before;
         AssemblyPositions previous_positions;
+        FailedStepMemory failed_steps;  // the hold's solves that did not converge
         template <class Archive>
         void serialize(Archive& a) {
             a(st);
@@ -157,6 +159,7 @@ private:
             raw_all(a, h, h_previous, have_previous);
             raw_vector(a, previous_before);
             a(previous_positions);
+            raw(a, failed_steps);
         }
     };
     void start_hold(CreepLoop& loop, double stress, double duration);

@@ -35,9 +35,10 @@ struct LoadingLoop {
     StrainRampResult r;
     std::uint64_t steps = 0;
     double h = 0.0;
+    FailedStepMemory failed_steps;  // the loading steps whose solves did not converge
     template <class Archive>
     void serialize(Archive& a) {
-        raw_all(a, r, steps, h);
+        raw_all(a, r, steps, h, failed_steps);
     }
 };
 
@@ -102,6 +103,7 @@ StrainRampResult PhysicalTimeCreep::strain_ramp(const StrainRamp& stage, const P
             h *= factor;
         };
         if (!solve.converged) {
+            loop.failed_steps.failed(h);
             reject(0.5);
             if (h < t_event)
                 throw SimulationError(fmt::format(
@@ -128,6 +130,7 @@ StrainRampResult PhysicalTimeCreep::strain_ramp(const StrainRamp& stage, const P
         ++loop.steps;
         h_used_ = h;
         cycles_step_ = solve.cycles;
+        loop.failed_steps.accept();
         bool runaway = false;
         if (event) {
             break_bonds_due(world_, ratios_before, ratios_after, h, t_event);
@@ -141,7 +144,8 @@ StrainRampResult PhysicalTimeCreep::strain_ramp(const StrainRamp& stage, const P
         }
         // Bond proximity (as in a creep hold): aim at the first bond's failure at its present rate, a
         // little past it, so the next trial brackets it.
-        h = std::max(t_event, std::min(h_max, bonds.time_to_failure + 0.5 * t_event));
+        // Not past the cap of the steps whose solves failed (failed_step_memory.hpp).
+        h = std::max(t_event, loop.failed_steps.limit(std::min(h_max, bonds.time_to_failure + 0.5 * t_event)));
         const RockGauges g = sample();
         const double strain = g.axial_strain, stress = g.axial_stress;
         const bool new_peak = book_ramp_sample(r, g, world_.crack_counts().total());
