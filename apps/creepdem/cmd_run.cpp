@@ -48,6 +48,7 @@ void register_run(CLI::App& app, Action& action) {
         std::vector<std::string> set;
         std::uint64_t max_steps = 0;
         bool no_pictures = false;
+        std::uint32_t vtk_frames = 0;
         bool strict = false;
         RunningOptions running;
     };
@@ -61,6 +62,9 @@ void register_run(CLI::App& app, Action& action) {
     cmd->add_option("--max-steps", opt->max_steps, "Stop after at most this many steps (quick looks, tests)")
         ->check(whole_number(1));
     cmd->add_flag("--no-pictures", opt->no_pictures, "Skip the PNG specimen pictures (faster; plots are still drawn)");
+    cmd->add_option("--vtk-frames", opt->vtk_frames,
+                    "VTK frames of the test, first and last included (default: [output].vtk_frames, 20)")
+        ->check(whole_number(2, 100000));
     cmd->add_flag("--strict", opt->strict,
                   "Input warnings (values out of scale for rock: a unit slip?) are errors, suspect results exit 1");
     add_running_options(cmd, opt->running);
@@ -71,6 +75,7 @@ void register_run(CLI::App& app, Action& action) {
             if (!opt->out.empty()) o.out_dir = opt->out;
             if (opt->max_steps > 0) o.max_steps = opt->max_steps;
             o.pictures = !opt->no_pictures;
+            if (opt->vtk_frames > 0) o.vtk_frames = opt->vtk_frames;
             o.strict = opt->strict;
             apply(opt->running, o);
             install_interrupt_handlers();

@@ -33,7 +33,7 @@ public:
           rock_(std::make_unique<RockWorld>(make_rock_world(*scenario_, sp, viscosity_divisor.value_or(time_scale), side_walls))),
           options_{out_dir.value_or(sc.output.dir), sc.output.flush_seconds, sc.output.vtk, progress, pictures, std::nullopt, nullptr},
           test_(std::make_unique<LabTest>(*rock_, *scenario_, options_, std::move(columns),
-                                          LabTest::Settings{sc.output.history_every, sc.output.snapshot_every, time_scale})) {
+                                          LabTest::Settings{sc.output.history_every, sc.output.snapshot_every, time_scale, sc.output.vtk_frames})) {
         if (!(time_scale > 0.0)) throw InputError("LabTest: time_scale: expected a positive number");
         test_->set_interrupt_check(check_python_signals);
     }

@@ -54,8 +54,14 @@ int ProgressReporter::scaled_floor(int scale) const {
 std::string ProgressReporter::plain_line(std::string_view tail) const {
     std::string line = fmt::format("[{}] {}%", label_, scaled_floor(100));
     if (!extra_.empty()) line += fmt::format(" {}", extra_);
+    line += rate_text();
     line += fmt::format(" {}\n", tail);
     return line;
+}
+
+std::string ProgressReporter::rate_text() const {
+    if (options_.count_unit.empty() || count_rate_ < 0.0) return {};
+    return fmt::format("  {} {}/s", format_rate(count_rate_), options_.count_unit);
 }
 
 std::string ProgressReporter::eta_text(double now) const {
@@ -79,6 +85,7 @@ void ProgressReporter::draw_bar(double now, bool final) {
     std::string line = fmt::format("\r[{}] [{}{}] {:3}%", label_, std::string(static_cast<std::size_t>(filled), '#'),
                                    std::string(static_cast<std::size_t>(width - filled), '-'), percent);
     if (!extra_.empty()) line += fmt::format(" {}", extra_);
+    line += rate_text();
     if (options_.show_rate && elapsed > 0.0) line += fmt::format("  {}/s", format_rate(done_work_ / elapsed));
     line += final ? fmt::format(" done in {}", format_duration(elapsed)) : fmt::format(" ETA {}", eta_text(now));
     // Blank out what a longer previous line left behind ('\r' only moves the cursor).
@@ -90,12 +97,23 @@ void ProgressReporter::draw_bar(double now, bool final) {
     bar_open_ = !final;
 }
 
-void ProgressReporter::update(double done_work, std::string_view extra_text, bool eta_known) {
+void ProgressReporter::update(double done_work, std::string_view extra_text, bool eta_known, std::optional<double> count) {
     if (finished_) return;
     done_work_ = done_work;
     eta_known_ = eta_known;
     extra_.assign(extra_text);
     const double now = options_.clock();
+    if (count) {
+        if (!count_marked_) {
+            count_mark_ = *count;
+            count_mark_s_ = now;
+            count_marked_ = true;
+        } else if (now - count_mark_s_ >= options_.rate_window_s) {
+            count_rate_ = std::max(0.0, (*count - count_mark_) / (now - count_mark_s_));
+            count_mark_ = *count;
+            count_mark_s_ = now;
+        }
+    }
     if (terminal_) {
         if (printed_any_ && now - last_print_s_ < options_.terminal_interval_s) return;
         draw_bar(now, false);

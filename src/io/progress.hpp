@@ -28,6 +28,10 @@ struct ProgressOptions {
     SecondsClock clock = steady_seconds;   ///< wall clock [s]
     int bar_width = 24;                    ///< characters inside the bar's brackets
     bool show_rate = true;                 ///< the work done per second (off where the work is a fraction)
+    /// With counts passed to update(): the count's rate is shown as "<rate> <count_unit>/s", measured
+    /// over the last window of at least rate_window_s (a run's speed now, not its average since the start).
+    std::string count_unit;
+    double rate_window_s = 2.0;            ///< [s]
 };
 
 class ProgressReporter {
@@ -42,7 +46,9 @@ public:
     /// Records `done_work` and prints if the throttle allows. `extra_text` (e.g. "step 420/1000")
     /// goes after the percentage; it is kept for finish(). `eta_known` false: the end of the run is not
     /// known yet (a test that stops after a peak it has not reached), so the ETA reads "--".
-    void update(double done_work, std::string_view extra_text = {}, bool eta_known = true);
+    /// `count` (e.g. the World's step count), with ProgressOptions::count_unit: its rate is shown.
+    void update(double done_work, std::string_view extra_text = {}, bool eta_known = true,
+                std::optional<double> count = std::nullopt);
 
     /// Prints the closing line once (later calls do nothing): last percentage, extra text (this one
     /// or the last update's) and the elapsed time.
@@ -71,6 +77,10 @@ private:
     double done_work_ = 0.0;
     bool eta_known_ = true;
     std::string extra_;
+    // The count's rate: the window's start, and the rate of the last complete window (< 0: none yet).
+    double count_mark_ = 0.0, count_mark_s_ = 0.0, count_rate_ = -1.0;
+    bool count_marked_ = false;
+    [[nodiscard]] std::string rate_text() const;
 };
 
 /// Duration as the progress lines write it: "42s", "3m12s", "2h05m07s"; "--" when negative or not finite.

@@ -52,7 +52,7 @@ int run_brazilian(const Scenario& sc, const Specimen& rectangle, const RecorderO
     RockWorld rock = make_rock_world(sc, disc);
     World& world = rock.world;
     LabTest test(rock, sc, options, {"axial_strain", "axial_stress", "cracks_tension", "cracks_shear", "cracks"},
-                 {sc.output.history_every, sc.output.snapshot_every, 1.0});
+                 {sc.output.history_every, sc.output.snapshot_every, 1.0, sc.output.vtk_frames});
     RelaxResult relaxed;
     StrainRampResult ramp;
     try {

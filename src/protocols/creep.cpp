@@ -33,7 +33,7 @@ public:
           k_(p_.time_scale),
           rock_(make_rock_world(sc, sp, k_, p_.confining_stress > 0.0)),
           world_(rock_.world),
-          test_(rock_, sc, options, CreepHistory::columns({"strain_rate"}), {sc.output.history_every, 0, k_}) {}
+          test_(rock_, sc, options, CreepHistory::columns({"strain_rate"}), {sc.output.history_every, 0, k_, sc.output.vtk_frames}) {}
 
     int run() {
         // What the composition keeps beside the stages, for a resumed run (stages/lab_test.hpp).

@@ -45,7 +45,7 @@ public:
           rock_(make_rock_world(sc, sp, 1.0, p_.confining_stress > 0.0)),
           world_(rock_.world),
           test_(rock_, sc, options, CreepHistory::columns({"step_h", "rejected_steps", "relaxation_cycles"}),
-                {sc.output.history_every, 0, 1.0}) {
+                {sc.output.history_every, 0, 1.0, sc.output.vtk_frames}) {
         CREEPDEM_ASSERT(p_.time_scale == 1.0);  // the scenario reader refuses time_scale with the implicit solver
         for (const auto& s : p_.stages) total_duration_ += s.duration;
     }

@@ -46,7 +46,7 @@ int run_settle(const Scenario& scenario, World& world, const RecorderOptions& op
                     stop_reason = "equilibrium";
                     break;
                 }
-                rec.progress(fraction_done(), fmt::format("step {} t={:.4g} s", n, world.time()));
+                rec.progress(fraction_done(), fmt::format("step {} t={:.4g} s", n, world.time()), true, world.step_count());
             }
             if (snapshot_every && n % snapshot_every == 0) rec.snapshot(world);
         }

@@ -230,7 +230,7 @@ int run_uniaxial(const Scenario& sc, const Specimen& sp, const RecorderOptions& 
     std::vector<std::string> columns = {"axial_strain", "axial_stress", "lateral_strain", "cracks_tension", "cracks_shear",
                                         "cracks", "platen_imbalance"};
     if (physical_time) columns.insert(columns.end(), {"physical_time", "step_h", "relaxation_cycles"});
-    LabTest test(rock, sc, options, columns, {sc.output.history_every, sc.output.snapshot_every, 1.0});
+    LabTest test(rock, sc, options, columns, {sc.output.history_every, sc.output.snapshot_every, 1.0, sc.output.vtk_frames});
     std::optional<PhysicalTimeCreep> solver;  // the loading in physical time (solver = "implicit")
     RunRecorder& rec = test.recorder();
     RelaxResult relaxed;

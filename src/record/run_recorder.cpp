@@ -35,6 +35,7 @@ RunRecorder::RunRecorder(const Scenario& scenario, const World& world, RecorderO
     if (options_.progress) {
         ProgressOptions po;
         po.show_rate = false;  // the work is a fraction of the test: a rate of it per second says nothing
+        po.count_unit = "steps";  // the World's steps (in physical time: the solver's cycles)
         progress_ = std::make_unique<ProgressReporter>(scenario.name, 1.0, stderr, po);
     }
 }
@@ -130,8 +131,9 @@ void RunRecorder::mark_suspect(const std::string& reason) {
 
 void RunRecorder::flush_history() { flusher_.flush(history_, options_.dir / "history.csv"); }
 
-void RunRecorder::progress(double fraction, const std::string& text, bool eta_known) {
-    if (progress_) progress_->update(fraction, text, eta_known);
+void RunRecorder::progress(double fraction, const std::string& text, bool eta_known, std::optional<std::uint64_t> steps) {
+    if (progress_)
+        progress_->update(fraction, text, eta_known, steps ? std::optional<double>(static_cast<double>(*steps)) : std::nullopt);
 }
 
 void RunRecorder::finish(const World& world, const std::string& status, const nlohmann::json& results,

@@ -47,7 +47,9 @@ public:
     /// One VTK snapshot of the world (particles, contacts, walls), added to the .pvd series.
     void snapshot(const World& world);
     /// Progress as a fraction in [0, 1] with a short text ("step 1200, t = 0.01 s").
-    void progress(double fraction, const std::string& text, bool eta_known = true);
+    /// `steps`: the World's step count now; the bar shows its rate (steps/s).
+    void progress(double fraction, const std::string& text, bool eta_known = true,
+                  std::optional<std::uint64_t> steps = std::nullopt);
 
     /// Writes history.csv, the .pvd files and summary.json. `status` is "completed", "stopped",
     /// "interrupted" or "failed"; `results` is the protocol's own part of the summary.

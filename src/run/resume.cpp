@@ -80,6 +80,7 @@ int resume_run(const std::filesystem::path& out_dir, const RunOverrides& overrid
     o.out_dir = out_dir;
     if (header.max_steps) o.max_steps = header.max_steps;
     o.pictures = header.pictures;
+    if (header.vtk_frames) o.vtk_frames = header.vtk_frames;
     o.resume = std::move(test_state);
     o.specimen = std::make_shared<const Specimen>(std::move(header.specimen));
     return run_scenario(std::move(scenario), o);

@@ -34,12 +34,13 @@ struct RunHeader {
     std::vector<std::string> overrides;  ///< --set overrides, in order
     std::uint64_t max_steps = 0;         ///< --max-steps (0 = none)
     bool pictures = true;                ///< --no-pictures not given
+    std::uint32_t vtk_frames = 0;        ///< --vtk-frames (0 = not given)
     Specimen specimen;
 
     template <class Archive>
     void serialize(Archive& a) {
         a(file, text, overrides);
-        raw_all(a, max_steps, pictures);
+        raw_all(a, max_steps, pictures, vtk_frames);
         a(specimen);
     }
 };

@@ -49,6 +49,7 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
     if (overrides.out_dir) scenario.output.dir = *overrides.out_dir;
     if (overrides.threads) scenario.world.threads = *overrides.threads;
     if (overrides.checkpoint_every) scenario.output.checkpoint_every = *overrides.checkpoint_every;
+    if (overrides.vtk_frames) scenario.output.vtk_frames = *overrides.vtk_frames;
     if (overrides.max_steps) {
         std::visit([&](auto& p) {
             p.max_steps = p.max_steps == 0 ? *overrides.max_steps : std::min(p.max_steps, *overrides.max_steps);
@@ -70,7 +71,7 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
     // Tests on a specimen save themselves (docs/checkpoints.md): periodically, and when interrupted.
     const std::filesystem::path checkpoint = checkpoint_path(scenario.output.dir);
     RunHeader header{scenario.file, scenario.text, scenario.overrides, overrides.max_steps.value_or(0), overrides.pictures,
-                     specimen};
+                     overrides.vtk_frames.value_or(0), specimen};
     options.checkpoint = CheckpointPolicy{checkpoint, scenario.output.checkpoint_every, scenario_identity(scenario),
                                           checkpoint_layout(), to_bytes(header), scenario.output.final_state};
     int code = run_test(scenario, specimen, options);

@@ -18,6 +18,7 @@ struct RunOverrides {
     std::optional<std::uint64_t> max_steps;         ///< caps the run (quick looks, CLI tests)
     bool progress = true;
     bool pictures = true;
+    std::optional<std::uint32_t> vtk_frames;         ///< replaces [output].vtk_frames (sweeps: their own default)
     std::optional<double> checkpoint_every;         ///< replaces [output].checkpoint_every [s]
     /// Input warnings (unit slips) are errors, and a run whose results are suspect exits 1.
     bool strict = false;

@@ -297,6 +297,7 @@ void read_output(TableReader& t, Scenario& s) {
     o.dir = t.string_or("dir", "out/" + s.name);
     o.history_every = static_cast<std::uint64_t>(t.integer_or("history_every", 1000, 1, INT64_MAX));
     o.snapshot_every = static_cast<std::uint64_t>(t.integer_or("snapshot_every", 0, 0, INT64_MAX));
+    o.vtk_frames = static_cast<std::uint32_t>(t.integer_or("vtk_frames", 20, 2, 100000));
     o.vtk = t.boolean_or("vtk", true);
     o.flush_seconds = t.number_or("flush_seconds", 10.0, Range::positive());
     o.checkpoint_every = t.number_or("checkpoint_every", o.checkpoint_every, Range::non_negative());

@@ -134,7 +134,10 @@ struct FlawSpec {
 struct OutputDef {
     std::filesystem::path dir;           ///< output directory (relative paths: to the working directory)
     std::uint64_t history_every = 1000;  ///< steps between history rows
-    std::uint64_t snapshot_every = 0;    ///< steps between VTK snapshots; 0 = first and last only
+    std::uint64_t snapshot_every = 0;    ///< steps between VTK snapshots; 0 = none besides vtk_frames
+    /// VTK frames of a test at even fractions of its progress, the first and last state included
+    /// (LabTest::progress); 2 = the first and last only.
+    std::uint32_t vtk_frames = 20;
     bool vtk = true;
     double flush_seconds = 10.0;         ///< wall-clock interval for rewriting history.csv [s]
     /// Wall-clock seconds between checkpoints of a test on a specimen (docs/checkpoints.md); 0 = only

@@ -123,6 +123,7 @@ SweepDef parse_sweep(const std::string& text, const std::filesystem::path& file)
     }
     if (root.has("results")) d.results = root.strings("results");
     d.pictures = root.boolean_or("pictures", false);
+    d.vtk_frames = static_cast<std::uint32_t>(root.integer_or("vtk_frames", 2, 2, 100000));
     std::vector<std::vector<std::string>> sets;
     int kinds = 0;
     for (const char* kind : {"grid", "list", "sample"}) {

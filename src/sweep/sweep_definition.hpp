@@ -38,6 +38,7 @@ struct SweepDef {
     std::vector<std::string> results;      ///< summary results to tabulate (dotted paths)
     std::optional<std::string> plot_x, plot_y;  ///< a parameter (or "seed") and a result
     bool pictures = false;                 ///< the runs draw their specimen pictures
+    std::uint32_t vtk_frames = 2;          ///< VTK frames of each run (run --vtk-frames): the first and last state
 };
 
 /// Reads and checks a sweep file. Throws InputError (file:line:col, key, what was expected).

@@ -127,6 +127,7 @@ pid_t spawn_point(const PreparedPoint& p, const SweepDef& def, const SweepOption
         fs::remove_all(p.dir, ignored);  // another run's leftovers (the sweep's inputs changed)
         args.insert(args.end(), {"run", def.base.string(), "--out", p.dir.string(), "--quiet", "--threads", threads});
         if (!def.pictures) args.emplace_back("--no-pictures");
+        args.insert(args.end(), {"--vtk-frames", std::to_string(def.vtk_frames)});
         for (const auto& o : p.overrides) args.insert(args.end(), {"--set", o});
     }
     fs::create_directories(p.dir);

@@ -89,6 +89,14 @@ void expect_same_results(const fs::path& a, const fs::path& b) {
     EXPECT_TRUE(sa["results"] == sb["results"]) << "the summary's results differ";
     EXPECT_EQ(sa["steps"], sb["steps"]);
     EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << "a completed run keeps no checkpoint";
+    // The same VTK frames ([output] vtk_frames at even fractions of the progress): the series lists
+    // the same files at the same times.
+    if (!fs::exists(a / "particles.pvd")) return;  // [output] vtk = false
+    const std::string frames = slurp(a / "particles.pvd");
+    std::size_t n = 0;
+    for (std::size_t at = frames.find("<DataSet"); at != std::string::npos; at = frames.find("<DataSet", at + 1)) ++n;
+    EXPECT_GT(n, 2u) << "frames between the first and the last: " << frames;
+    EXPECT_TRUE(frames == slurp(b / "particles.pvd")) << "the VTK series differ";
 }
 
 double random_fraction(double lo, double hi) {

@@ -106,6 +106,28 @@ TEST_F(ProgressTest, AnUnknownEndShowsNoEtaAndTheRateCanBeLeftOut) {
     EXPECT_NE(output().find("\r[ucs] [#####-----]  50% s ETA 2s"), std::string::npos) << output();
 }
 
+// The bar of a test is a fraction of the test; its speed is a count (the World's steps) per second,
+// measured over the last window of >= 2 s, so it shows the speed now, not the average since the start.
+TEST_F(ProgressTest, TheStepRateIsMeasuredOverTheLastWindow) {
+    auto o = options();
+    o.show_rate = false;
+    o.count_unit = "steps";
+    o.log_interval_s = 1.0;
+    ProgressReporter progress("creep", 1.0, file.get(), std::move(o));
+    now += 1.0;
+    progress.update(0.1, "a", true, 1000.0);  // the window opens: no rate yet
+    EXPECT_EQ(output(), "[creep] 10% a ETA 9s\n");
+    now += 2.0;
+    progress.update(0.2, "b", true, 61000.0);  // 60,000 steps in 2 s
+    EXPECT_NE(output().find("[creep] 20% b  30k steps/s ETA"), std::string::npos) << output();
+    now += 1.0;
+    progress.update(0.3, "c", true, 62000.0);  // inside the next window: the last rate stands
+    EXPECT_NE(output().find("[creep] 30% c  30k steps/s ETA"), std::string::npos) << output();
+    now += 1.0;
+    progress.update(0.4, "d", true, 63000.0);  // 2,000 steps in the 2 s since the last mark: slower now
+    EXPECT_NE(output().find("[creep] 40% d  1k steps/s ETA"), std::string::npos) << output();
+}
+
 TEST_F(ProgressTest, FinishPrintsOnceWithElapsedTime) {
     ProgressReporter progress("run", 200.0, file.get(), options());
     now += 3.0;

@@ -55,7 +55,7 @@ void LabTest::fields(Archive& a) {
     raw_vector(a, r.right);
     raw_all(a, r.left_wall, r.right_wall, r.h0, r.w0, r.area);
     raw_vector(a, values_);
-    raw_all(a, last_, stage_, target_, clock_held_, held_time_, progress_first_, progress_width_, confinement_);
+    raw_all(a, last_, stage_, target_, clock_held_, held_time_, progress_first_, progress_width_, next_frame_, confinement_);
 }
 
 void LabTest::keep(std::function<void(OutArchive&)> save, std::function<void(InArchive&)> load) {
@@ -222,7 +222,15 @@ void LabTest::sample_if_new() {
 
 void LabTest::progress(double stage_fraction, const std::string& text, bool eta_known) {
     if (replaying()) return;
-    recorder_.progress(std::clamp(progress_first_ + progress_width_ * stage_fraction, 0.0, 1.0), text, eta_known);
+    const double fraction = std::clamp(progress_first_ + progress_width_ * stage_fraction, 0.0, 1.0);
+    recorder_.progress(fraction, text, eta_known, rock_.world.step_count());
+    // The frames between the first and the last: one when the progress passes k/(frames - 1), once
+    // for several passed at a time (a fraction that jumps, e.g. when a ramp's end becomes known).
+    const std::uint32_t intervals = settings_.frames > 1 ? settings_.frames - 1 : 1;
+    if (next_frame_ < intervals && fraction * intervals >= next_frame_) {
+        snapshot();
+        next_frame_ = static_cast<std::uint32_t>(std::floor(fraction * intervals)) + 1;
+    }
 }
 
 void LabTest::set_value(std::string_view name, double value) {

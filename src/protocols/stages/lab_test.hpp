@@ -54,6 +54,9 @@ public:
         std::uint64_t snapshot_every = 0;    ///< steps between VTK snapshots within a ramp; 0 = none
         /// Physical seconds per simulated second (the explicit creep test's k, docs/theory/time-scale.md).
         double time_scale = 1.0;
+        /// VTK frames at even fractions of the test's progress (progress()), the first and the last
+        /// state included; 2 (or less) = only those two, which the protocol writes.
+        std::uint32_t frames = 2;
     };
 
     /// What the last history row recorded, for stages that look back (strain rates).
@@ -178,6 +181,7 @@ private:
     bool clock_held_ = false;
     double held_time_ = 0.0;
     double progress_first_ = 0.0, progress_width_ = 1.0;
+    std::uint32_t next_frame_ = 1;  // the next of the frames between the first and the last (Settings::frames)
     std::function<void()> interrupt_check_;
     std::optional<Confinement> confinement_;
 
