@@ -26,6 +26,19 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// An input error found after parsing (a genesis box too small for a grain count, a specimen file that
+/// is missing, a problem that is not quasi-static), raised by code that does not know the scenario file:
+/// `key` is the dotted scenario key responsible ("specimen.genesis.width"). The run catches it and
+/// locates it (locate_key_error, scenario/scenario.hpp): "file:line:col: [table] key: message".
+class KeyedInputError : public InputError {
+public:
+    KeyedInputError(std::string key, const std::string& message) : InputError(message), key_(std::move(key)) {}
+    [[nodiscard]] const std::string& key() const { return key_; }
+
+private:
+    std::string key_;
+};
+
 /// The state went non-finite (a blow-up). Who catches it knows what was integrating (the explicit
 /// loop, an equilibrium solve, a physical-time stage) and says what to change; `particle` is the grain's
 /// id (-1: none).

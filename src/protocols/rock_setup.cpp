@@ -24,8 +24,8 @@ double mean_x(const ParticleStore& p, const std::vector<std::uint32_t>& index) {
 
 RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosity_divisor, bool side_walls) {
     if (std::abs(sp.thickness - sc.world.thickness) > 1e-12 * sp.thickness) {
-        throw InputError(fmt::format("[simulation] thickness = {:g} m but the specimen {} was made with {:g} m",
-                                     sc.world.thickness, sc.specimen->file.string(), sp.thickness));
+        throw KeyedInputError("simulation.thickness", fmt::format("{:g} m but the specimen {} was made with {:g} m",
+                                                                  sc.world.thickness, sc.specimen->file.string(), sp.thickness));
     }
     RockWorld rock(sc.world);
     World& world = rock.world;
@@ -35,9 +35,10 @@ RockWorld make_rock_world(const Scenario& sc, const Specimen& sp, double viscosi
         const auto [a, b] = flaw_ends(sc.flaws[k]);
         for (const Vec2 e : {a, b}) {
             if (e.x <= sp.x_min || e.x >= sp.x_max || e.y <= sp.y_min || e.y >= sp.y_max) {
-                throw InputError(fmt::format("{}: [[flaws]] {}: the end ({:g}, {:g}) m lies outside the specimen "
-                                             "[{:g}, {:g}] x [{:g}, {:g}] m",
-                                             sc.file, k + 1, e.x, e.y, sp.x_min, sp.x_max, sp.y_min, sp.y_max));
+                throw KeyedInputError(fmt::format("flaws.{}.centre", k),
+                                      fmt::format("flaw {}: the end ({:g}, {:g}) m lies outside the specimen "
+                                                  "[{:g}, {:g}] x [{:g}, {:g}] m",
+                                                  k + 1, e.x, e.y, sp.x_min, sp.x_max, sp.y_min, sp.y_max));
             }
         }
     }

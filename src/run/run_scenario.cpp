@@ -43,9 +43,21 @@ int run_test(const Scenario& scenario, const Specimen& specimen, const RecorderO
     return run_uniaxial(scenario, specimen, options);
 }
 
+int run_scenario_here(Scenario& scenario, const RunOverrides& overrides);
+
 }  // namespace
 
 int run_scenario(Scenario scenario, const RunOverrides& overrides) {
+    try {
+        return run_scenario_here(scenario, overrides);
+    } catch (const KeyedInputError& e) {  // found after parsing: located at its key as the parser would
+        throw locate_key_error(scenario, e);
+    }
+}
+
+namespace {
+
+int run_scenario_here(Scenario& scenario, const RunOverrides& overrides) {
     if (overrides.out_dir) scenario.output.dir = *overrides.out_dir;
     if (overrides.threads) scenario.world.threads = *overrides.threads;
     if (overrides.checkpoint_every) scenario.output.checkpoint_every = *overrides.checkpoint_every;
@@ -88,4 +100,5 @@ int run_scenario(Scenario scenario, const RunOverrides& overrides) {
     return code;
 }
 
+}  // namespace
 }  // namespace creepdem

@@ -445,4 +445,37 @@ std::uint64_t scenario_identity(const Scenario& s) {
     return h;
 }
 
+InputError locate_key_error(const Scenario& s, const KeyedInputError& e) {
+    std::vector<std::string> parts;
+    for (std::size_t at = 0;;) {
+        const auto dot = e.key().find('.', at);
+        parts.push_back(e.key().substr(at, dot == std::string::npos ? std::string::npos : dot - at));
+        if (dot == std::string::npos) break;
+        at = dot + 1;
+    }
+    std::string table;
+    for (std::size_t k = 0; k + 1 < parts.size(); ++k) table += (k ? "." : "") + parts[k];
+    const std::string named = fmt::format("[{}] {}: {}", table, parts.back(), e.what());
+    try {
+        toml::table root = parse_toml(s.text, s.file);
+        apply_overrides(root, s.overrides);
+        // The deepest node of the key's path that the file (or an override) has: the key itself, or
+        // the table it would be in when it was left to its default. A number is an array index.
+        const toml::node* deepest = nullptr;
+        const toml::node* node = &root;
+        for (const std::string& part : parts) {
+            const toml::node* next = nullptr;
+            if (const auto* t = node->as_table()) next = t->get(part);
+            else if (const auto* a = node->as_array(); a && !part.empty() && part.find_first_not_of("0123456789") == std::string::npos)
+                next = a->get(static_cast<std::size_t>(std::stoul(part)));
+            if (!next) break;
+            deepest = node = next;
+        }
+        if (deepest) return InputError(fmt::format("{}: {}", location_of(*deepest, s.file), named));
+    } catch (const InputError&) {
+        // The text parsed when the scenario was read; if it no longer does, say what is known.
+    }
+    return InputError(fmt::format("{}: {}", s.file, named));
+}
+
 }  // namespace creepdem

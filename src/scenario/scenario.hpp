@@ -191,4 +191,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
 /// only the run of the same identity.
 std::uint64_t scenario_identity(const Scenario& scenario);
 
+/// The error located as the parser locates its own: "file:line:col: [table] key: message", at the key
+/// in the file (or its override); a key left to its default is located at its table, or at the file.
+InputError locate_key_error(const Scenario& scenario, const KeyedInputError& error);
+
 }  // namespace creepdem

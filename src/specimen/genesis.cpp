@@ -428,7 +428,10 @@ Specimen make_specimen(const GenesisDef& def, int threads) {
     const double mean_r2 = (a * a + a * b + b * b) / 3.0;
     const double area = def.width * def.height;
     const auto count = static_cast<std::size_t>(std::llround(area * (1.0 - def.porosity) / (std::numbers::pi * mean_r2)));
-    if (count < 10) throw InputError(fmt::format("[specimen.genesis]: the box holds only {} grains; enlarge it", count));
+    if (count < 10)
+        throw KeyedInputError("specimen.genesis.width",
+                              fmt::format("the box holds only {} grains at this porosity and these radii; enlarge it "
+                                          "(width, height) or lower radius_min/radius_max", count));
 
     // 1. Compaction at the target porosity in a walled box of the right aspect ratio.
     DensePackingOptions o;

@@ -30,8 +30,8 @@ Specimen obtain_specimen(const SpecimenDef& def, int threads, bool verbose) {
                          def.file.string().c_str());
         }
     } else if (!def.genesis) {
-        throw InputError(fmt::format("[specimen] file = '{}' does not exist, and there is no [specimen.genesis] "
-                                     "to make it", def.file.string()));
+        throw KeyedInputError("specimen.file", fmt::format("'{}' does not exist, and there is no [specimen.genesis] "
+                                                           "to make it", def.file.string()));
     }
     if (verbose) std::fprintf(stderr, "specimen: genesis of %s ...\n", def.file.string().c_str());
     Specimen s = make_specimen(*def.genesis, threads);

@@ -97,6 +97,37 @@ TEST(RunCli, BadScenarioExitsTwoWithTheLocationAndWritesNothing) {
     fs::remove_all(d);
 }
 
+// Errors that only the run can find (the genesis box, the specimen file) are located at the key
+// responsible, as the parser locates its own: file:line:col: [table] key: ...
+TEST(RunCli, ErrorsFoundAfterParsingNameTheFileLineAndKey) {
+    const fs::path d = scratch_dir("after_parse");
+    const std::string base = slurp(std::string(CREEPDEM_SOURCE_DIR) + "/examples/sweeps/ucs_tiny.toml");
+    std::string tiny = base;  // a box of 2.1 mm x 2.1 mm: about 6 grains of 0.2-0.5 mm at porosity 0.16
+    tiny.replace(tiny.find("width = 0.01"), 12, "width = 2.1e-3");
+    tiny.replace(tiny.find("height = 0.02"), 13, "height = 2.1e-3");
+    tiny.replace(tiny.find("out/specimens/tiny_10x20.csv"), 28, (d / "box.csv").string());
+    std::ofstream(d / "box.toml") << tiny;
+    const auto r = run("run " + (d / "box.toml").string() + " --quiet --out " + (d / "out").string(), d);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("box.toml:10:9: [specimen.genesis] width: the box holds only"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
+
+    std::string missing = base;  // no [specimen.genesis] to make the missing file with
+    missing.erase(missing.find("[specimen.genesis]"), missing.find("[contacts]") - missing.find("[specimen.genesis]"));
+    missing.replace(missing.find("out/specimens/tiny_10x20.csv"), 28, (d / "none.csv").string());
+    std::ofstream(d / "missing.toml") << missing;
+    const auto m = run("run " + (d / "missing.toml").string() + " --quiet --out " + (d / "out2").string(), d);
+    EXPECT_EQ(m.code, 2) << m.err;
+    EXPECT_NE(m.err.find("missing.toml:8:8: [specimen] file: '"), std::string::npos) << m.err;
+    // An override is named as the parser names it.
+    const auto o = run("run " + (d / "box.toml").string() + " --quiet --set specimen.genesis.width=2.0e-3 --out " +
+                           (d / "out3").string(), d);
+    EXPECT_EQ(o.code, 2) << o.err;
+    EXPECT_NE(o.err.find("--set specimen.genesis.width=2.0e-3: [specimen.genesis] width: the box holds only"),
+              std::string::npos) << o.err;
+    fs::remove_all(d);
+}
+
 TEST(RunCli, UnknownFlagAndMissingFileExitTwo) {
     const fs::path d = scratch_dir("flags");
     EXPECT_EQ(run("run " + kExample + " --thread 2", d).code, 2);

@@ -27,11 +27,11 @@ PhysicalTimeCreep::PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& 
     dt_explicit_ = world_.timestep();
     t_wave_ = creepdem::wave_transit_time(world_, rock().h0, rock().area * rock().h0);
     if (!(tau_min_ >= 100.0 * t_wave_)) {
-        throw InputError(fmt::format(
-            "scenario '{}': solver = \"implicit\" needs a quasi-static problem: the shortest viscous time of the [contacts.creep] "
+        throw KeyedInputError("protocol.solver", fmt::format(
+            "\"implicit\" needs a quasi-static problem: the shortest viscous time of the [contacts.creep] "
             "contacts, {:.3g} s, must be >= 100 x the elastic wave transit time {:.3g} s (it is {:.3g}x); use "
             "physical viscosities or solver = \"explicit\"",
-            test_.name(), tau_min_, t_wave_, tau_min_ / t_wave_));
+            tau_min_, t_wave_, tau_min_ / t_wave_));
     }
     // The coarse axial correction of the solves (fire.hpp), with the secant axial stiffness measured
     // by the last load (none before the first): every 2 H/d cycles, H/d the grain diameters across the
