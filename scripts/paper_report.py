@@ -357,7 +357,7 @@ if fig8_file.exists():
         f"{OUT}/creep_physical_time/pictures/failure_cracks.png`, `creepdem crack-pattern` |")
 else:
     out("| Fig. 8: conical failure with wing cracks, no through-going crack | not analysed (`creepdem crack-pattern` "
-        "on the paper-size creep run) | not run | issue 16 item 4 |")
+        "on the paper-size creep run) | not run | open |")
 out(f"| Fig. 9: strength and linear modulus of the intact and flawed specimens are acceptable | UCS "
     + ", ".join(f"{TEST_LABEL[t]} {laws[DEFAULT_LAW][t]['ucs_Pa'] / 1e6:.1f}" for t in TESTS)
     + " MPa; flaws weaken it | partly: loaded at 0.5 /s on a PBM specimen, not at the lab rate on the BBM one | "
@@ -399,7 +399,7 @@ if RATES:
         "[The loading rate](#the-loading-rate) |")
 else:
     out("| Loading tests at the lab rate (0.04 mm/min) on the BBM creep specimen | not run here (`scripts/lab-rate-study.sh`, "
-        "[uniaxial-physical-time.md](uniaxial-physical-time.md)) | not run | issue 16 item 3 |")
+        "[uniaxial-physical-time.md](uniaxial-physical-time.md)) | not run | open |")
 out("")
 
 out("![Fig. 7a](images/fig7a_bbm_pbm.png)")

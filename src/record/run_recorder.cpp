@@ -183,7 +183,12 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
                      {"friction_dissipated", json_number(e.friction)},
                      {"viscous_dissipated", json_number(e.viscous)},
                      {"damping_dissipated", json_number(e.local_damping)},
-                     {"boundary_work", json_number(e.boundary_work)}};
+                     {"fracture_released", json_number(e.fracture)},
+                     {"boundary_work", json_number(e.boundary_work)},
+                     // What the terms above do not account for (docs/output-files.md): the integration
+                     // error of an explicit run; in physical time also the kinetic energy that the
+                     // equilibrium solves damp away (a residual, not a measurement).
+                     {"unaccounted", json_number(-e.total())}};
     s["results"] = results;
     s["outputs"] = {{"history", "history.csv"}, {"history_rows", history_.num_rows()}, {"cracks", "cracks.csv"}};
     const CrackCounts cracks = world.crack_counts();

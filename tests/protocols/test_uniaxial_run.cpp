@@ -4,6 +4,8 @@
 // bond pulled apart fails in tension (with the paper's c = 11 MPa < sigma_c = 30 MPa and phi = 30 deg,
 // Mohr-Coulomb shear strength c + sigma_n tan(phi) vanishes at 19 MPa of tension and shear cracks
 // dominate instead -- see docs/paper-parameters.md).
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -77,6 +79,15 @@ TEST(UniaxialRun, SmallSpecimenHasLinearStagePeakSofteningAndTensionDominantCrac
     EXPECT_GT(r["young_modulus_Pa"].get<double>(), 0.3e9);
     EXPECT_GT(r["poisson_ratio"].get<double>(), 0.0);
     EXPECT_LT(r["poisson_ratio"].get<double>(), 0.5);
+    // The energy balance of an explicit run closes: the platens' work is stored, dissipated (friction,
+    // dashpots, local damping) or released by the broken bonds, up to the integration error of the
+    // velocity-Verlet step, second order in dt; 1 % of the work (measured 0.1 % on the tiny specimen).
+    // Without the bonds' released energy it would miss by ~3.5 %.
+    const auto& energy = summary["energy_J"];
+    const double work = energy["boundary_work"].get<double>();
+    EXPECT_GT(work, 0.0);
+    EXPECT_GT(energy["fracture_released"].get<double>(), 0.0);
+    EXPECT_LT(std::abs(energy["unaccounted"].get<double>()), 0.01 * work) << energy;
 }
 
 }  // namespace
