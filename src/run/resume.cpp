@@ -9,6 +9,7 @@
 #include "engine/fire.hpp"
 #include "io/fnv1a.hpp"
 #include "protocols/creep_report.hpp"
+#include "protocols/failed_step_memory.hpp"
 #include "protocols/implicit_creep.hpp"
 #include "protocols/stages/consolidate.hpp"
 #include "protocols/stages/lab_test.hpp"
@@ -48,6 +49,7 @@ std::uint64_t checkpoint_layout() {
     add("StrainHoldResult", sizeof(StrainHoldResult));
     add("UnloadResult", sizeof(UnloadResult));
     add("FireSettings", sizeof(FireSettings));
+    add("FailedStepMemory", sizeof(FailedStepMemory));
     add("FireSideWall", sizeof(FireSideWall));
     add("PhysicalTimeSettings", sizeof(PhysicalTimeSettings));
     add("ViscousSample", sizeof(ViscousSample));
