@@ -1,5 +1,6 @@
 #include "record/run_recorder.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -76,6 +77,32 @@ void RunRecorder::snapshot(const World& world) {
     walls_pvd_.add(world.time(), std::filesystem::path("vtk") / files.walls);
     cracks_pvd_.add(world.time(), std::filesystem::path("vtk") / files.cracks);
     // The series files are rewritten with each snapshot: they always list complete files only.
+    particles_pvd_.write(options_.dir / "particles.pvd");
+    contacts_pvd_.write(options_.dir / "contacts.pvd");
+    walls_pvd_.write(options_.dir / "walls.pvd");
+    cracks_pvd_.write(options_.dir / "cracks.pvd");
+}
+
+void RunRecorder::drop_snapshots(const std::vector<std::size_t>& numbers) {
+    if (!options_.vtk || numbers.empty()) return;
+    std::vector<std::string> tags;  // write_world_vtk names a snapshot's files <series>_NNNNNN.vtp
+    for (const std::size_t n : numbers) tags.push_back(fmt::format("_{:06}.", n));
+    const auto dropped = [&](const std::filesystem::path& file) {
+        const std::string name = file.filename().string();
+        return std::any_of(tags.begin(), tags.end(), [&](const std::string& t) { return name.find(t) != std::string::npos; });
+    };
+    for (PvdSeries* s : {&particles_pvd_, &contacts_pvd_, &walls_pvd_, &cracks_pvd_}) {
+        std::vector<PvdSeries::Entry> kept;
+        for (const auto& e : s->entries()) {
+            if (!dropped(e.file)) {
+                kept.push_back(e);
+                continue;
+            }
+            std::error_code ignored;  // already gone: a resumed run thins again what it had thinned
+            std::filesystem::remove(options_.dir / e.file, ignored);
+        }
+        s->replace_entries(std::move(kept));
+    }
     particles_pvd_.write(options_.dir / "particles.pvd");
     contacts_pvd_.write(options_.dir / "contacts.pvd");
     walls_pvd_.write(options_.dir / "walls.pvd");
@@ -198,7 +225,7 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
                    {"under_compression", cracks.under_compression()}};
     if (options_.vtk) {
         s["outputs"]["vtk_series"] = {"particles.pvd", "contacts.pvd", "walls.pvd", "cracks.pvd"};
-        s["outputs"]["vtk_snapshots"] = snapshots_;
+        s["outputs"]["vtk_snapshots"] = particles_pvd_.size();
     }
     if (status == "completed" && options_.checkpoint && options_.checkpoint->final_state) {
         std::ostringstream state(std::ios::binary);

@@ -46,6 +46,11 @@ public:
     void sample(const World& world, const std::vector<double>& protocol_values = {});
     /// One VTK snapshot of the world (particles, contacts, walls), added to the .pvd series.
     void snapshot(const World& world);
+    /// Snapshots written so far (numbered from 0; 0 while vtk is off).
+    [[nodiscard]] std::size_t snapshots_written() const { return snapshots_; }
+    /// Removes snapshots by number: their files and their entries in the .pvd series (a test that
+    /// thins its frames, LabTest::progress). The numbers of the others stay.
+    void drop_snapshots(const std::vector<std::size_t>& numbers);
     /// Progress as a fraction in [0, 1] with a short text ("step 1200, t = 0.01 s").
     /// `steps`: the World's step count now; the bar shows its rate (steps/s).
     void progress(double fraction, const std::string& text, bool eta_known = true,

@@ -55,7 +55,9 @@ void LabTest::fields(Archive& a) {
     raw_vector(a, r.right);
     raw_all(a, r.left_wall, r.right_wall, r.h0, r.w0, r.area);
     raw_vector(a, values_);
-    raw_all(a, last_, stage_, target_, clock_held_, held_time_, progress_first_, progress_width_, next_frame_, confinement_);
+    raw_all(a, last_, stage_, target_, clock_held_, held_time_, progress_first_, progress_width_, frame_spacing_,
+            next_frame_at_, confinement_);
+    raw_vector(a, progress_frames_);
 }
 
 void LabTest::keep(std::function<void(OutArchive&)> save, std::function<void(InArchive&)> load) {
@@ -224,13 +226,40 @@ void LabTest::progress(double stage_fraction, const std::string& text, bool eta_
     if (replaying()) return;
     const double fraction = std::clamp(progress_first_ + progress_width_ * stage_fraction, 0.0, 1.0);
     recorder_.progress(fraction, text, eta_known, rock_.world.step_count());
-    // The frames between the first and the last: one when the progress passes k/(frames - 1), once
-    // for several passed at a time (a fraction that jumps, e.g. when a ramp's end becomes known).
-    const std::uint32_t intervals = settings_.frames > 1 ? settings_.frames - 1 : 1;
-    if (next_frame_ < intervals && fraction * intervals >= next_frame_) {
-        snapshot();
-        next_frame_ = static_cast<std::uint32_t>(std::floor(fraction * intervals)) + 1;
+    write_progress_frame(fraction);
+}
+
+// The frames between the first and the last, evenly spaced in the progress over whatever part of it
+// the test goes through: a loading test's progress before its peak is the strain over max_strain and
+// jumps when its end becomes known, so a spacing fixed in advance would leave it 3 frames. They start
+// dense (1/8 of the final spacing of a test that reaches the end), and when there are twice the
+// wanted number every other one is dropped and the spacing doubles: the test ends with between
+// frames - 2 and 2 (frames - 2) of them, whatever its length (the thinning of a time series of
+// unknown length).
+void LabTest::write_progress_frame(double fraction) {
+    if (settings_.frames <= 2) return;
+    const std::size_t wanted = settings_.frames - 2;
+    if (frame_spacing_ == 0.0) {
+        frame_spacing_ = 1.0 / (8.0 * static_cast<double>(settings_.frames - 1));
+        next_frame_at_ = frame_spacing_;
     }
+    if (!(fraction >= next_frame_at_) || fraction >= 1.0) return;  // the last state is the protocol's frame
+    const std::size_t before = recorder_.snapshots_written();
+    snapshot();
+    if (recorder_.snapshots_written() == before) return;  // vtk = false
+    progress_frames_.push_back(before);
+    if (progress_frames_.size() >= 2 * wanted) {
+        std::vector<std::size_t> drop;
+        std::vector<std::uint64_t> keep;
+        for (std::size_t k = 0; k < progress_frames_.size(); ++k) {  // keep those at 2, 4, 6 ... spacings
+            if (k % 2 == 0) drop.push_back(progress_frames_[k]);
+            else keep.push_back(progress_frames_[k]);
+        }
+        recorder_.drop_snapshots(drop);
+        progress_frames_ = std::move(keep);
+        frame_spacing_ *= 2.0;
+    }
+    next_frame_at_ = (std::floor(fraction / frame_spacing_) + 1.0) * frame_spacing_;
 }
 
 void LabTest::set_value(std::string_view name, double value) {

@@ -54,8 +54,8 @@ public:
         std::uint64_t snapshot_every = 0;    ///< steps between VTK snapshots within a ramp; 0 = none
         /// Physical seconds per simulated second (the explicit creep test's k, docs/theory/time-scale.md).
         double time_scale = 1.0;
-        /// VTK frames at even fractions of the test's progress (progress()), the first and the last
-        /// state included; 2 (or less) = only those two, which the protocol writes.
+        /// About this many VTK frames, evenly spaced in the test's progress (progress()), the first and
+        /// the last state included; 2 (or less) = only those two, which the protocol writes.
         std::uint32_t frames = 2;
     };
 
@@ -181,7 +181,10 @@ private:
     bool clock_held_ = false;
     double held_time_ = 0.0;
     double progress_first_ = 0.0, progress_width_ = 1.0;
-    std::uint32_t next_frame_ = 1;  // the next of the frames between the first and the last (Settings::frames)
+    // The frames between the first and the last (Settings::frames; progress()): the progress spacing
+    // between them, the progress of the next, and the snapshot numbers of those written so far.
+    double frame_spacing_ = 0.0, next_frame_at_ = 0.0;
+    std::vector<std::uint64_t> progress_frames_;
     std::function<void()> interrupt_check_;
     std::optional<Confinement> confinement_;
 
@@ -193,6 +196,7 @@ private:
     template <class Archive>
     void fields(Archive& a);
     void write_checkpoint(const std::string& stage_state);
+    void write_progress_frame(double fraction);
     std::string restore(const std::string& state);  // returns the stage's state bytes
     [[noreturn]] void stop_here();
     bool checkpoint_due();
