@@ -62,8 +62,8 @@ void place_random_disks(World& world, const RandomParticlesDef& def, std::uint64
         ++placed;
     }
     if (placed < def.count) {
-        throw InputError(fmt::format(
-            "[particles]: could place only {} of {} disks in the region ({:.3g} m x {:.3g} m, packing fraction "
+        throw KeyedInputError("particles.count", fmt::format(
+            "could place only {} of {} disks in the region ({:.3g} m x {:.3g} m, packing fraction "
             "reached {:.2f}); random placement jams near 0.55: enlarge the region or lower count",
             placed, def.count, w, h, area / (w * h)));
     }
