@@ -428,6 +428,10 @@ Specimen make_specimen(const GenesisDef& def, int threads) {
     const double mean_r2 = (a * a + a * b + b * b) / 3.0;
     const double area = def.width * def.height;
     const auto count = static_cast<std::size_t>(std::llround(area * (1.0 - def.porosity) / (std::numbers::pi * mean_r2)));
+    if (count > (std::size_t{1} << 30))
+        throw KeyedInputError("specimen.genesis.radius_min",
+                              fmt::format("the box holds {} grains at these radii, more than 2^30; raise the radii or "
+                                          "shrink the box (width, height)", count));
     if (count < 10)
         throw KeyedInputError("specimen.genesis.width",
                               fmt::format("the box holds only {} grains at this porosity and these radii; enlarge it "
