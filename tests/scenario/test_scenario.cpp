@@ -230,3 +230,26 @@ TEST(Scenario, UniaxialInPhysicalTimeReadsItsKeysAndRefusesTheOthers) {
 
 }  // namespace
 }  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// An error found after parsing (KeyedInputError) is located as the parser locates its own: at the
+// key's value, at its --set override, or at its table when the key was left to its default; a number
+// in the key is an index into an array of tables.
+TEST(Scenario, ErrorsFoundAfterParsingAreLocatedAtTheirKey) {
+    const Scenario sc = parse_scenario(kGood, "case.toml", {"particles.radius_max=0.6e-3"});
+    auto located = [&](const char* key) { return std::string(locate_key_error(sc, KeyedInputError(key, "why")).what()); };
+    EXPECT_EQ(located("particles.count"), "case.toml:10:9: [particles] count: why");
+    EXPECT_EQ(located("particles.radius_max"), "--set particles.radius_max=0.6e-3: [particles] radius_max: why");
+    EXPECT_EQ(located("particles.density"), "case.toml:8:1: [particles] density: why");  // not in the file: its table
+    EXPECT_EQ(located("output.dir"), "case.toml: [output] dir: why");  // neither the key nor its table
+    Scenario two;  // only the text and the file name matter here
+    two.file = "flaws.toml";
+    two.text = "name = \"f\"\n[[flaws]]\nlength = 1\n[[flaws]]\nlength = 2\n";
+    EXPECT_EQ(std::string(locate_key_error(two, KeyedInputError("flaws.1.length", "outside")).what()),
+              "flaws.toml:5:10: [flaws.1] length: outside");
+}
+
+}  // namespace
+}  // namespace creepdem
