@@ -14,7 +14,7 @@ namespace creepdem::cli {
 void register_sweep(CLI::App& app, Action& action) {
     auto* cmd = app.add_subcommand("sweep", "Run a scenario at every point of a parameter sweep (docs/sweeps.md)");
     struct Options {
-        std::string sweep, out;
+        std::string sweep, out, points;
         int jobs = 1, threads = 1;
         bool quiet = false;
     };
@@ -24,6 +24,9 @@ void register_sweep(CLI::App& app, Action& action) {
     cmd->add_option("--jobs", opt->jobs, "Points run at once on this machine (ignored under mpirun: one per rank)")
         ->check(whole_number(1, 1024));
     cmd->add_option("--threads", opt->threads, "OpenMP threads of each point's run (default 1)")->check(whole_number(1, 1024));
+    cmd->add_option("--points", opt->points,
+                    "Run only these points (numbers from 1 as in point_NNNN, e.g. 1-5,8); the others not run before "
+                    "are listed as not_run");
     cmd->add_flag("--quiet", opt->quiet, "No line per point");
     cmd->callback([&action, opt] {
         action = [opt] {
@@ -34,6 +37,7 @@ void register_sweep(CLI::App& app, Action& action) {
             o.jobs = opt->jobs;
             o.threads = opt->threads;
             o.progress = !opt->quiet;
+            if (!opt->points.empty()) o.only = parse_point_selection(opt->points, def.points.size());
             install_interrupt_handlers();
             return run_sweep(def, o);
         };

@@ -1,6 +1,7 @@
 #include "sweep/sweep_definition.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <numeric>
 
 #include <fmt/format.h>
@@ -159,6 +160,34 @@ SweepDef parse_sweep(const std::string& text, const std::filesystem::path& file)
     }
     root.finish();
     return d;
+}
+
+std::vector<std::size_t> parse_point_selection(const std::string& text, std::size_t points) {
+    const auto bad = [&](const std::string& why) {
+        return InputError(fmt::format("--points {}: {} (expected point numbers from 1 to {}, e.g. 1-5,8)", text, why, points));
+    };
+    const auto number = [&](const std::string& s) {
+        if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) throw bad(fmt::format("'{}' is not a point number", s));
+        const unsigned long long v = std::strtoull(s.c_str(), nullptr, 10);
+        if (v < 1 || v > points) throw bad(fmt::format("point {} does not exist", s));
+        return static_cast<std::size_t>(v);
+    };
+    std::vector<std::size_t> out;
+    std::size_t at = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', at);
+        const std::string item = text.substr(at, comma == std::string::npos ? std::string::npos : comma - at);
+        const std::size_t dash = item.find('-');
+        const std::size_t first = number(dash == std::string::npos ? item : item.substr(0, dash));
+        const std::size_t last = dash == std::string::npos ? first : number(item.substr(dash + 1));
+        if (last < first) throw bad(fmt::format("the range {} runs backwards", item));
+        for (std::size_t k = first; k <= last; ++k) out.push_back(k);
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
 }
 
 SweepDef read_sweep(const std::filesystem::path& file) { return parse_sweep(read_text_file(file), file); }

@@ -42,6 +42,10 @@ struct SweepDef {
 };
 
 /// Reads and checks a sweep file. Throws InputError (file:line:col, key, what was expected).
+/// `creepdem sweep --points`: "3", "1-5", "1-5,8,10-12" -> the point numbers (from 1, sorted, each
+/// once), each in [1, points]; InputError naming the flag otherwise.
+std::vector<std::size_t> parse_point_selection(const std::string& text, std::size_t points);
+
 SweepDef read_sweep(const std::filesystem::path& file);
 /// The same from text (tests); `file` is used in messages and to resolve `base`.
 SweepDef parse_sweep(const std::string& text, const std::filesystem::path& file);

@@ -75,7 +75,7 @@ int hand_out(const SweepDef& def, const SweepOptions& options, const std::vector
     prepare_output_directory(options.out);
     std::vector<PointOutcome> outcomes(points.size());
     std::size_t done_before = 0;
-    const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before);
+    const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before, options.only);
     if (options.progress)
         std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run on %d ranks\n", points.size(), done_before,
                      todo.size(), ranks - 1);

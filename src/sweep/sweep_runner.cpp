@@ -1,5 +1,6 @@
 #include "sweep/sweep_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -362,15 +363,17 @@ void write_sweep_outputs(const SweepDef& def, const SweepOptions& options, const
 }
 
 std::vector<const PreparedPoint*> points_to_run(const std::vector<PreparedPoint>& points, const std::string& base_text,
-                                                std::vector<PointOutcome>& outcomes, std::size_t& done_before) {
+                                                std::vector<PointOutcome>& outcomes, std::size_t& done_before,
+                                                const std::vector<std::size_t>& only) {
     std::vector<const PreparedPoint*> todo;
     done_before = 0;
     for (std::size_t k = 0; k < points.size(); ++k) {
+        const bool selected = only.empty() || std::find(only.begin(), only.end(), points[k].point.index) != only.end();
         if (!points[k].invalid.empty()) {
             outcomes[k] = {"failed", points[k].invalid, nlohmann::json::object(), 0.0};
         } else if (point_is_done(points[k], base_text, outcomes[k])) {
             ++done_before;
-        } else {
+        } else if (selected) {
             todo.push_back(&points[k]);
         }
     }
@@ -393,7 +396,7 @@ int run_sweep(const SweepDef& def, const SweepOptions& options) {
     const std::vector<PreparedPoint> points = prepare_points(def, options);
     std::vector<PointOutcome> outcomes(points.size());
     std::size_t done_before = 0;
-    const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before);
+    const auto todo = points_to_run(points, read_text_file(def.base), outcomes, done_before, options.only);
     if (options.progress)
         std::fprintf(stderr, "sweep: %zu points, %zu done before, %zu to run, %d at a time\n", points.size(), done_before,
                      todo.size(), std::max(1, options.jobs));

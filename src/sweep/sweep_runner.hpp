@@ -23,6 +23,9 @@ struct SweepOptions {
     int jobs = 1;               ///< points run at once (local runs)
     int threads = 1;            ///< OpenMP threads of each point's run
     bool progress = true;       ///< a line per point on stderr
+    /// Only these points run (numbers from 1, as the folders point_NNNN); empty = all. The others
+    /// that have not run before are listed as not_run in sweep.csv.
+    std::vector<std::size_t> only;
 };
 
 /// What became of one point.
@@ -46,10 +49,11 @@ struct PreparedPoint {
 std::vector<PreparedPoint> prepare_points(const SweepDef& def, const SweepOptions& options);
 /// A completed or failed run of these inputs in the point's folder (then it is not run again).
 bool point_is_done(const PreparedPoint& p, const std::string& base_text, PointOutcome& outcome);
-/// The points that still have to run; the others' outcomes (refused inputs, runs done before) are
-/// filled in. `done_before` counts the runs read back.
+/// The points that still have to run (of `only`, when given); the others' outcomes (refused inputs,
+/// runs done before) are filled in. `done_before` counts the runs read back.
 std::vector<const PreparedPoint*> points_to_run(const std::vector<PreparedPoint>& points, const std::string& base_text,
-                                                std::vector<PointOutcome>& outcomes, std::size_t& done_before);
+                                                std::vector<PointOutcome>& outcomes, std::size_t& done_before,
+                                                const std::vector<std::size_t>& only = {});
 /// The sweep's outputs and its exit code: 130 with a note when it was interrupted.
 int finish_sweep(const SweepDef& def, const SweepOptions& options, const std::vector<PointOutcome>& outcomes);
 /// Makes the specimens that the points to run need, once each, before any point runs.

@@ -7,10 +7,12 @@
 #include <fstream>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "scratch_dir.hpp"
 #include "sweep/sweep_definition.hpp"
+#include "sweep/sweep_runner.hpp"
 
 namespace creepdem {
 namespace {
@@ -99,6 +101,42 @@ TEST(SweepDefinition, BadFilesAreRefusedWithTheirKey) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("does not exist"), std::string::npos) << e.what();
     }
+}
+
+}  // namespace
+}  // namespace creepdem
+
+namespace creepdem {
+namespace {
+
+// `creepdem sweep --points`: a selection of the points by number, as the folders are numbered; bad
+// selections name the flag; the runner then runs only those of them that have not run before.
+TEST(SweepDefinition, APointSelectionIsReadAndOnlyItsPointsRun) {
+    EXPECT_EQ(parse_point_selection("3", 10), (std::vector<std::size_t>{3}));
+    EXPECT_EQ(parse_point_selection("6-8,2,7", 10), (std::vector<std::size_t>{2, 6, 7, 8}));
+    for (const char* bad : {"0", "11", "3-1", "a", "1,,2", "-2", "1-"}) {
+        try {
+            parse_point_selection(bad, 10);
+            ADD_FAILURE() << bad;
+        } catch (const InputError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind(std::string("--points ") + bad + ":", 0), 0u) << e.what();
+        }
+    }
+    const test::ScratchDir dir("sweep_points");
+    std::vector<PreparedPoint> points(4);
+    for (std::size_t k = 0; k < points.size(); ++k) {
+        points[k].point.index = k + 1;
+        points[k].dir = dir.path() / ("point_" + std::to_string(k + 1));  // never run: no summary there
+    }
+    points[2].invalid = "a refused input";
+    std::vector<PointOutcome> outcomes(points.size());
+    std::size_t done_before = 0;
+    const auto todo = points_to_run(points, "", outcomes, done_before, {2, 3});
+    ASSERT_EQ(todo.size(), 1u);  // point 3 is refused whether selected or not
+    EXPECT_EQ(todo[0]->point.index, 2u);
+    EXPECT_EQ(outcomes[2].status, "failed");
+    EXPECT_EQ(outcomes[0].status, "");  // not selected: not_run in sweep.csv
+    EXPECT_EQ(points_to_run(points, "", outcomes, done_before).size(), 3u);  // no selection: all that can run
 }
 
 }  // namespace
