@@ -22,7 +22,7 @@
 
 namespace creepdem {
 
-inline constexpr std::uint32_t kCheckpointFormat = 2;  // 2: step control remembers failed solves
+inline constexpr std::uint32_t kCheckpointFormat = 3;  // 2: step control remembers failed solves; 3: the VTK frame schedule
 
 /// When and where a run saves itself.
 struct CheckpointPolicy {

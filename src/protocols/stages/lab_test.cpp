@@ -37,9 +37,13 @@ LabTest::LabTest(RockWorld& rock, const Scenario& scenario, RecorderOptions opti
         // The stages' journal and the index of the one that was running; the rest is restored by it.
         std::string state;
         std::uint64_t running = 0;
-        std::istringstream in(*options_.resume, std::ios::binary);
-        InArchive a(in);
-        a(journal_, running, state);
+        try {
+            std::istringstream in(*options_.resume, std::ios::binary);
+            InArchive a(in);
+            a(journal_, running, state);
+        } catch (const std::exception& e) {
+            unreadable_checkpoint(e);
+        }
         resume_stage_ = running;
         resume_ = std::make_shared<const std::string>(std::move(state));
     }
@@ -100,19 +104,32 @@ void LabTest::write_checkpoint(const std::string& stage_state) {
 }
 
 std::string LabTest::restore(const std::string& state) {
-    std::istringstream in(state, std::ios::binary);
-    InArchive a(in);
-    rock_.world.load_state(a);
-    fields(a);
-    recorder_.load_state(a);
-    std::uint64_t kept = 0;
-    a(kept);
-    if (kept != kept_.size())
-        throw InputError(fmt::format("checkpoint: it keeps {} objects of the test, this test {}", kept, kept_.size()));
-    for (const Kept& k : kept_) k.load(a);
-    std::string stage_state;
-    a(stage_state);
-    return stage_state;
+    try {
+        std::istringstream in(state, std::ios::binary);
+        InArchive a(in);
+        rock_.world.load_state(a);
+        fields(a);
+        recorder_.load_state(a);
+        std::uint64_t kept = 0;
+        a(kept);
+        if (kept != kept_.size())
+            throw InputError(fmt::format("checkpoint: it keeps {} objects of the test, this test {}", kept, kept_.size()));
+        for (const Kept& k : kept_) k.load(a);
+        std::string stage_state;
+        a(stage_state);
+        return stage_state;
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        unreadable_checkpoint(e);
+    }
+}
+
+void LabTest::unreadable_checkpoint(const std::exception& e) const {
+    const std::string file = options_.checkpoint ? options_.checkpoint->file.string() : std::string("checkpoint");
+    throw InputError(fmt::format("{}: corrupt, or written by another version of creepdem: its state does not read back "
+                                 "({}); rerun the test",
+                                 file, e.what()));
 }
 
 void LabTest::stop_here() {

@@ -198,6 +198,10 @@ private:
     void write_checkpoint(const std::string& stage_state);
     void write_progress_frame(double fraction);
     std::string restore(const std::string& state);  // returns the stage's state bytes
+    // A checkpoint whose state does not read back (corrupt past its checksum, or written by another
+    // version of the program with the same data layout): an InputError naming the file, never an
+    // "internal error".
+    [[noreturn]] void unreadable_checkpoint(const std::exception& e) const;
     [[noreturn]] void stop_here();
     bool checkpoint_due();
     std::vector<std::string> journal_;      // results of the completed stages, in order
@@ -212,7 +216,11 @@ template <class Result>
 std::optional<Result> LabTest::replayed_result() {
     if (!resume_ || journal_next_ >= resume_stage_) return std::nullopt;
     Result r{};
-    from_bytes(journal_[journal_next_++], r);
+    try {
+        from_bytes(journal_[journal_next_++], r);
+    } catch (const std::exception& e) {
+        unreadable_checkpoint(e);
+    }
     return r;
 }
 
@@ -229,7 +237,14 @@ template <class State>
 bool LabTest::resumed(State& state) {
     if (!resume_) return false;
     CREEPDEM_ASSERT(journal_next_ == resume_stage_);
-    from_bytes(restore(*resume_), state);
+    const std::string bytes = restore(*resume_);
+    try {
+        from_bytes(bytes, state);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {  // a misread length (std::length_error), cereal's own errors
+        unreadable_checkpoint(e);
+    }
     resume_.reset();
     return true;
 }
