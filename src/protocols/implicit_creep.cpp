@@ -107,6 +107,27 @@ std::optional<FireStart> predicted_move(const AssemblyPositions& from, const Ass
     return s;
 }
 
+std::size_t drop_escaped_grains(FireStart& s) {
+    // Copied, a pair that had spun apart by centimetres came back as a bond stretched by them, whose
+    // force overflowed FIRE's global sums within 8 cycles (the paper's specimen, 0.45 mm, seed 3, at
+    // its second load: 58 grains had left it in the first).
+    const std::size_t n = s.dx.size();
+    if (n == 0) return 0;
+    std::vector<double> moves(n);
+    for (std::size_t i = 0; i < n; ++i) moves[i] = std::hypot(s.dx[i], s.dy[i]);
+    std::vector<double> sorted = moves;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2), sorted.end());
+    const double limit = 10.0 * std::max(std::abs(s.platen_dy), sorted[n / 2]);
+    std::size_t dropped = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!(moves[i] <= limit)) {
+            s.dx[i] = s.dy[i] = s.dtheta[i] = 0.0;
+            ++dropped;
+        }
+    }
+    return dropped;
+}
+
 double shortest_viscous_time(World& world) {
     double tau = std::numeric_limits<double>::infinity();
     for_each_creep_table(world, [&](auto& t, bool) {

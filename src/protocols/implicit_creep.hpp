@@ -42,6 +42,11 @@ AssemblyPositions assembly_positions(const World& world, std::uint32_t platen_wa
 /// §7) is the last step's move x h/h_previous; that of a load change the last load change's move x the
 /// ratio of the stress increments (the response is elastic, the dashpots locked).
 std::optional<FireStart> predicted_move(const AssemblyPositions& from, const AssemblyPositions& to, double factor);
+/// The load change's predictor without the grains that left the specimen in the load change it copies
+/// (a loose grain or a bonded pair flung off a free side, which a solve does not stop): a grain whose
+/// predicted move exceeds 10 times the larger of the platen's and the median grain's starts where it is
+/// (an elastic load change moves no grain of a connected specimen that far). Returns how many.
+std::size_t drop_escaped_grains(FireStart& move);
 
 /// Shortest viscous time of the creeping contacts (every model with creep steps: CreepStepModel),
 /// e.g. for Burgers 1/|fastest eigenvalue| of its network over both directions [s]; +inf without any.

@@ -6,6 +6,7 @@ creepdem_add_tests(creepdem_tests_protocols unit
   test_load_ramp_locator.cpp
   test_ramp_progress.cpp
   test_failed_step_memory.cpp
+  test_load_predictor.cpp
 )
 creepdem_add_tests(creepdem_tests_protocols_physics physics
   test_uniaxial_run.cpp

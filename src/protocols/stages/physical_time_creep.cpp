@@ -140,8 +140,9 @@ void PhysicalTimeCreep::ramp_load(CreepLoop& loop) {
         const World backup = world_;
         const std::vector<BondRatio> before = bond_ratios(world_);
         const std::size_t cracks_before = world_.cracks().size();
-        const std::optional<FireStart> guess =
+        std::optional<FireStart> guess =
             load_increment_ != 0.0 ? predicted_move(load_from_, load_to_, d * st.increment / load_increment_) : std::nullopt;
+        if (guess) drop_escaped_grains(*guess);
         world_.set_bond_failure(false);
         // Friction follows the solve's path here, as in a cascade (TrialStep::Cascade): a return mapping
         // over a whole load change made FIRE diverge near the strength (docs/creep-physical-time.md,
