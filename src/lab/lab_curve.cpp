@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/excerpt.hpp"
 #include "io/csv_reader.hpp"
 #include "io/text_file.hpp"
 
@@ -124,20 +125,20 @@ LabCurve parse_lab_curve(std::string_view text, std::string_view source, const L
         const Quantity& quantity = quantities()[q];
         if (!found[q] && unknown_unit[q]) {
             throw InputError(fmt::format("{}: column '{}' (column {}): unknown {} unit '{}'; expected one of {}", source,
-                                         unknown_unit[q]->name, unknown_unit[q]->index + 1, quantity.name,
-                                         unknown_unit[q]->unit, quantity.unit_list));
+                                         excerpt(unknown_unit[q]->name), unknown_unit[q]->index + 1, quantity.name,
+                                         excerpt(unknown_unit[q]->unit), quantity.unit_list));
         }
         if (!found[q]) {
             throw InputError(fmt::format("{}: no {} column; expected a header name such as '{}_{}' (units: {}); the "
                                          "header has: {}",
                                          source, quantity.name, quantity.bases[0],
                                          q == 0 ? "h" : (q == 1 ? "MPa" : "percent"), quantity.unit_list,
-                                         fmt::join(table.names, ", ")));
+                                         excerpt(fmt::format("{}", fmt::join(table.names, ", ")), 200)));
         }
         const std::string& flag_unit = *given[q];
         if (!found[q]->unit.empty() && !flag_unit.empty()) {
-            throw InputError(fmt::format("{}: column '{}' already states its unit; drop {} {}", source, found[q]->name,
-                                         flags[q], flag_unit));
+            throw InputError(fmt::format("{}: column '{}' already states its unit; drop {} {}", source,
+                                         excerpt(found[q]->name), flags[q], excerpt(flag_unit)));
         }
         const std::string unit = found[q]->unit.empty() ? flag_unit : found[q]->unit;
         if (unit.empty()) {

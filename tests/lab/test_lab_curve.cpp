@@ -103,3 +103,32 @@ TEST(LabCurve, RejectsBadRowsWithFileLineAndColumn) {
 
 }  // namespace
 }  // namespace creepdem::lab
+
+namespace creepdem::lab {
+namespace {
+
+// A laboratory file whose header is one 2 MB word (or a unit that is a long binary string) is refused
+// with a message of bounded length: the echoed header is cut (core/excerpt.hpp) and says how much is
+// left out; control bytes are escaped.
+TEST(LabCurve, AHugeOrBinaryHeaderGivesABoundedMessage) {
+    const std::string header = std::string(2'000'000, 'x') + ",b";
+    try {
+        (void)parse_lab_curve(header + "\n1,2\n", "lab.csv");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_LT(what.size(), 1000u);
+        EXPECT_NE(what.find("more bytes)"), std::string::npos) << what;
+    }
+    try {
+        (void)parse_lab_curve("time_h,stress_MPa,strain_\x1b[31m" + std::string(5000, 'y') + "\n1,2,3\n", "lab.csv");
+        ADD_FAILURE() << "no error";
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_LT(what.size(), 1000u) << what.size();
+        EXPECT_EQ(what.find('\x1b'), std::string::npos) << "a control byte reached the message";
+    }
+}
+
+}  // namespace
+}  // namespace creepdem::lab
