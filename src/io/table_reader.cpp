@@ -307,6 +307,17 @@ void TableReader::finish() const {
 
 std::string location_of(const toml::node& node, const std::string& file) { return located(node.source(), file); }
 
+std::vector<std::string> split_dotted_key(const std::string& key) {
+    std::vector<std::string> parts;
+    for (std::size_t at = 0;;) {
+        const auto dot = key.find('.', at);
+        parts.push_back(key.substr(at, dot == std::string::npos ? std::string::npos : dot - at));
+        if (dot == std::string::npos) break;
+        at = dot + 1;
+    }
+    return parts;
+}
+
 void apply_overrides(toml::table& root, const std::vector<std::string>& overrides) {
     for (const std::string& o : overrides) {
         const std::string where = "--set " + o;
@@ -314,13 +325,7 @@ void apply_overrides(toml::table& root, const std::vector<std::string>& override
         if (eq == std::string::npos || eq == 0)
             throw InputError(fmt::format("{}: expected KEY=VALUE with a dotted key, e.g. contacts.bond.tensile_strength=25e6", where));
         const std::string key = o.substr(0, eq), text = o.substr(eq + 1);
-        std::vector<std::string> parts;
-        for (std::size_t at = 0;;) {
-            const auto dot = key.find('.', at);
-            parts.push_back(key.substr(at, dot == std::string::npos ? std::string::npos : dot - at));
-            if (dot == std::string::npos) break;
-            at = dot + 1;
-        }
+        const std::vector<std::string> parts = split_dotted_key(key);
         for (const auto& p : parts)
             if (p.empty()) throw InputError(fmt::format("{}: the key '{}' has an empty part", where, key));
         // The value as TOML (a number, a quoted string, an array, true/false); a bare word is a string.

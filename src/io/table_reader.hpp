@@ -111,6 +111,9 @@ private:
 /// "file:line:col" of a node of a file (or the override that gave it).
 std::string location_of(const toml::node& node, const std::string& file);
 
+/// "a.b.c" -> {"a", "b", "c"} (empty parts kept, for the caller to refuse).
+std::vector<std::string> split_dotted_key(const std::string& key);
+
 /// Applies command-line overrides "dotted.key=VALUE" (VALUE in TOML; a bare word is a string) to a
 /// parsed file: tables are made as needed, a value is replaced. The values' locations name their
 /// override, so the readers' errors say "--set KEY=VALUE: ..." (docs/scenario.md, "Overrides").

@@ -76,7 +76,10 @@ void RunRecorder::snapshot(const World& world) {
     contacts_pvd_.add(world.time(), std::filesystem::path("vtk") / files.contacts);
     walls_pvd_.add(world.time(), std::filesystem::path("vtk") / files.walls);
     cracks_pvd_.add(world.time(), std::filesystem::path("vtk") / files.cracks);
-    // The series files are rewritten with each snapshot: they always list complete files only.
+    write_series();  // rewritten with each snapshot: they always list complete files only
+}
+
+void RunRecorder::write_series() const {
     particles_pvd_.write(options_.dir / "particles.pvd");
     contacts_pvd_.write(options_.dir / "contacts.pvd");
     walls_pvd_.write(options_.dir / "walls.pvd");
@@ -103,10 +106,7 @@ void RunRecorder::drop_snapshots(const std::vector<std::size_t>& numbers) {
         }
         s->replace_entries(std::move(kept));
     }
-    particles_pvd_.write(options_.dir / "particles.pvd");
-    contacts_pvd_.write(options_.dir / "contacts.pvd");
-    walls_pvd_.write(options_.dir / "walls.pvd");
-    cracks_pvd_.write(options_.dir / "cracks.pvd");
+    write_series();
 }
 
 void RunRecorder::save_state(OutArchive& a) const {

@@ -51,6 +51,7 @@ public:
     /// Removes snapshots by number: their files and their entries in the .pvd series (a test that
     /// thins its frames, LabTest::progress). The numbers of the others stay.
     void drop_snapshots(const std::vector<std::size_t>& numbers);
+
     /// Progress as a fraction in [0, 1] with a short text ("step 1200, t = 0.01 s").
     /// `steps`: the World's step count now; the bar shows its rate (steps/s).
     void progress(double fraction, const std::string& text, bool eta_known = true,
@@ -75,6 +76,7 @@ public:
     double elapsed_seconds() const;
 
 private:
+    void write_series() const;  // the four .pvd files
     const Scenario& scenario_;
     RecorderOptions options_;
     HistoryTable history_;

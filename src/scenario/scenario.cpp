@@ -446,13 +446,7 @@ std::uint64_t scenario_identity(const Scenario& s) {
 }
 
 InputError locate_key_error(const Scenario& s, const KeyedInputError& e) {
-    std::vector<std::string> parts;
-    for (std::size_t at = 0;;) {
-        const auto dot = e.key().find('.', at);
-        parts.push_back(e.key().substr(at, dot == std::string::npos ? std::string::npos : dot - at));
-        if (dot == std::string::npos) break;
-        at = dot + 1;
-    }
+    const std::vector<std::string> parts = split_dotted_key(e.key());
     std::string table;
     for (std::size_t k = 0; k + 1 < parts.size(); ++k) table += (k ? "." : "") + parts[k];
     const std::string named = fmt::format("[{}] {}: {}", table, parts.back(), e.what());

@@ -37,13 +37,11 @@ LabTest::LabTest(RockWorld& rock, const Scenario& scenario, RecorderOptions opti
         // The stages' journal and the index of the one that was running; the rest is restored by it.
         std::string state;
         std::uint64_t running = 0;
-        try {
+        reading_checkpoint([&] {
             std::istringstream in(*options_.resume, std::ios::binary);
             InArchive a(in);
             a(journal_, running, state);
-        } catch (const std::exception& e) {
-            unreadable_checkpoint(e);
-        }
+        });
         resume_stage_ = running;
         resume_ = std::make_shared<const std::string>(std::move(state));
     }
@@ -104,7 +102,7 @@ void LabTest::write_checkpoint(const std::string& stage_state) {
 }
 
 std::string LabTest::restore(const std::string& state) {
-    try {
+    return reading_checkpoint([&] {
         std::istringstream in(state, std::ios::binary);
         InArchive a(in);
         rock_.world.load_state(a);
@@ -118,11 +116,7 @@ std::string LabTest::restore(const std::string& state) {
         std::string stage_state;
         a(stage_state);
         return stage_state;
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {
-        unreadable_checkpoint(e);
-    }
+    });
 }
 
 void LabTest::unreadable_checkpoint(const std::exception& e) const {

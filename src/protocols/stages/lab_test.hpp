@@ -202,6 +202,18 @@ private:
     // version of the program with the same data layout): an InputError naming the file, never an
     // "internal error".
     [[noreturn]] void unreadable_checkpoint(const std::exception& e) const;
+    // Runs read(), turning any failure to read back (a misread length, cereal's own errors) into
+    // unreadable_checkpoint; the InputErrors of the readers themselves pass as they are.
+    template <class Read>
+    decltype(auto) reading_checkpoint(Read&& read) const {
+        try {
+            return read();
+        } catch (const InputError&) {
+            throw;
+        } catch (const std::exception& e) {
+            unreadable_checkpoint(e);
+        }
+    }
     [[noreturn]] void stop_here();
     bool checkpoint_due();
     std::vector<std::string> journal_;      // results of the completed stages, in order
@@ -216,11 +228,7 @@ template <class Result>
 std::optional<Result> LabTest::replayed_result() {
     if (!resume_ || journal_next_ >= resume_stage_) return std::nullopt;
     Result r{};
-    try {
-        from_bytes(journal_[journal_next_++], r);
-    } catch (const std::exception& e) {
-        unreadable_checkpoint(e);
-    }
+    reading_checkpoint([&] { from_bytes(journal_[journal_next_++], r); });
     return r;
 }
 
@@ -238,13 +246,7 @@ bool LabTest::resumed(State& state) {
     if (!resume_) return false;
     CREEPDEM_ASSERT(journal_next_ == resume_stage_);
     const std::string bytes = restore(*resume_);
-    try {
-        from_bytes(bytes, state);
-    } catch (const InputError&) {
-        throw;
-    } catch (const std::exception& e) {  // a misread length (std::length_error), cereal's own errors
-        unreadable_checkpoint(e);
-    }
+    reading_checkpoint([&] { from_bytes(bytes, state); });
     resume_.reset();
     return true;
 }
