@@ -7,6 +7,7 @@ pybind11_add_module(_creepdem MODULE NO_EXTRAS  # no LTO: a faster build, the ho
   bindings/world.cpp
   bindings/lab_test.cpp
   bindings/analytic.cpp
+  bindings/lab_fit.cpp
 )
 target_link_libraries(_creepdem PRIVATE creepdem_lib)
 set(package_dir ${PROJECT_BINARY_DIR}/python/creepdem)

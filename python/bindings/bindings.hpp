@@ -37,5 +37,6 @@ void bind_specimen(py::module_& m);
 void bind_world(py::module_& m);
 void bind_lab_test(py::module_& m);
 void bind_analytic(py::module_& m);
+void bind_lab_fit(py::module_& m);
 
 }  // namespace creepdem::python

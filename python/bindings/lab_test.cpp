@@ -65,6 +65,60 @@ py::dict history_columns(const HistoryTable& h) {
     return d;
 }
 
+// What an on_sample observer is given after each history row of a stage: the step, the physical time
+// [s], the gauges, the crack count and the row itself, {column: value}.
+py::dict sample_dict(LabTest& test) {
+    const LabTest::LastSample& last = test.last_sample();
+    py::dict d;
+    d["step"] = last.step;
+    d["physical_time"] = last.physical_time;
+    d["axial_strain"] = last.gauges.axial_strain;
+    d["axial_stress"] = last.gauges.axial_stress;
+    d["lateral_strain"] = last.gauges.lateral_strain;
+    d["cracks"] = last.cracks;
+    const HistoryTable& h = test.history();
+    if (h.num_rows() > 0)
+        for (std::size_t c = 0; c < h.num_columns(); ++c) d[py::str(h.column_names()[c])] = h.column(c).back();
+    return d;
+}
+
+// A stage's on_sample: on_sample(sample_dict) after each history row the stage adds (with the GIL), and
+// nothing once the stage has ended, however it ended. An exception raised by on_sample stops the stage
+// there, at a step boundary, as Ctrl-C does.
+class StageObserver {
+public:
+    StageObserver(LabTest& test, const py::object& on_sample) : test_(test) {
+        if (!on_sample.is_none())
+            test_.set_sample_observer([&test, &on_sample] {
+                py::gil_scoped_acquire gil;
+                on_sample(sample_dict(test));
+            });
+    }
+    ~StageObserver() { test_.set_sample_observer({}); }
+    StageObserver(const StageObserver&) = delete;
+    StageObserver& operator=(const StageObserver&) = delete;
+
+private:
+    LabTest& test_;
+};
+
+// The strain ramps' observer (at the ramp's periodic samples): sample_dict plus new_peak and peak_stress.
+RampObserver ramp_observer(LabTest& test, const py::object& on_sample) {
+    if (on_sample.is_none()) return {};
+    return [&test, &on_sample](const RampSample& s) {
+        py::gil_scoped_acquire gil;
+        py::dict d = sample_dict(test);
+        d["new_peak"] = s.new_peak;
+        d["peak_stress"] = s.so_far.peak_stress;
+        on_sample(d);
+    };
+}
+
+constexpr const char* kOnSample =
+    "\non_sample(dict), when given, is called after each history row of the stage with step, physical_time [s],\n"
+    "axial_strain, axial_stress [Pa], lateral_strain, cracks and the row's columns (test.world is live then);\n"
+    "an exception it raises stops the stage there.";
+
 const std::vector<std::string> kDefaultColumns = {"physical_time", "stage", "target_stress", "axial_strain",
                                                   "axial_stress", "lateral_strain", "stress_error", "strain_rate",
                                                   "cracks_tension", "cracks_shear", "cracks"};
@@ -160,18 +214,19 @@ void bind_lab_test(py::module_& m) {
                                   "Burgers steps between FIRE equilibrium solves, bond failures located in time.")
         .def(
             "hold",
-            [](PhysicalTimeCreep& c, double stress, double duration) {
+            [](PhysicalTimeCreep& c, double stress, double duration, const py::object& on_sample) {
                 if (!(stress > 0.0)) throw InputError("hold: stress: expected a positive stress [Pa]");
                 if (!(duration > 0.0)) throw InputError("hold: duration: expected a positive duration [s]");
+                const StageObserver observer(c.test(), on_sample);
                 return released([&] { return c.hold(stress, duration); });
             },
-            py::arg("stress"), py::arg("duration"),
-            "Holds the axial stress [Pa] for duration [s] of physical time: the load change from the previous hold's\n"
-            "stress (clock frozen), then creep steps; a load stage of the history's stage column.")
+            py::arg("stress"), py::arg("duration"), py::arg("on_sample") = py::none(),
+            (std::string("Holds the axial stress [Pa] for duration [s] of physical time: the load change from the previous hold's\n"
+             "stress (clock frozen), then creep steps; a load stage of the history's stage column.") + kOnSample).c_str())
         .def(
             "strain_ramp",
             [](PhysicalTimeCreep& c, double rate, double max_strain, double stop_fraction, std::uint64_t max_steps,
-               double strain_increment, double event_strain_tolerance) {
+               double strain_increment, double event_strain_tolerance, const py::object& on_sample) {
                 if (!(rate > 0.0)) throw InputError("strain_ramp: strain_rate: expected a positive rate [1/s]");
                 if (!(strain_increment > 0.0 && strain_increment <= 0.01))
                     throw InputError("strain_ramp: strain_increment: expected a strain in (0, 0.01]");
@@ -179,14 +234,14 @@ void bind_lab_test(py::module_& m) {
                     throw InputError("strain_ramp: event_strain_tolerance: expected a strain in (0, 0.01]");
                 return released([&] {
                     return c.strain_ramp({rate, 0, max_strain, stop_fraction, max_steps},
-                                         {strain_increment, event_strain_tolerance});
+                                         {strain_increment, event_strain_tolerance}, ramp_observer(c.test(), on_sample));
                 });
             },
             py::arg("strain_rate"), py::arg("max_strain") = 0.05, py::arg("stop_fraction") = 0.7, py::arg("max_steps") = 0,
-            py::arg("strain_increment") = 2e-5, py::arg("event_strain_tolerance") = 1e-6,
+            py::arg("strain_increment") = 2e-5, py::arg("event_strain_tolerance") = 1e-6, py::arg("on_sample") = py::none(),
             "Platens approach at strain_rate [1/s] in physical time (docs/uniaxial-physical-time.md): loading steps of at\n"
             "most strain_increment with a creep step over each, bond failures located in time; stops as LabTest.strain_ramp\n"
-            "(max_steps counts loading steps). Returns the same StrainRampResult.")
+            "(max_steps counts loading steps). Returns the same StrainRampResult. on_sample(dict) as LabTest.strain_ramp's.")
         .def_property_readonly("time", &PhysicalTimeCreep::time, "physical time [s]")
         .def_property_readonly("shortest_viscous_time", &PhysicalTimeCreep::shortest_viscous_time, "[s]")
         .def_property_readonly("wave_transit_time", &PhysicalTimeCreep::wave_transit_time, "[s]")
@@ -231,22 +286,13 @@ void bind_lab_test(py::module_& m) {
             },
             py::arg("unbalanced_ratio") = 1e-3, py::arg("max_steps") = 20000,
             "Platens still until the unbalanced-force ratio is below unbalanced_ratio; the gauges then take the\n"
-            "relaxed state as their reference.")
+            "relaxed state as their reference. It adds no history row (call sample() after it for one).")
         .def(
             "strain_ramp",
             [](PyLabTest& t, double rate, std::uint64_t ramp_steps, double max_strain, double stop_fraction,
                std::uint64_t max_steps, const py::object& on_sample) {
                 if (!(rate > 0.0)) throw InputError("strain_ramp: strain_rate: expected a positive rate [1/s]");
-                RampObserver observer;
-                if (!on_sample.is_none()) {
-                    observer = [&](const RampSample& s) {
-                        py::gil_scoped_acquire gil;
-                        on_sample(py::dict(py::arg("step") = s.world.step_count(), py::arg("axial_strain") = s.gauges.axial_strain,
-                                           py::arg("axial_stress") = s.gauges.axial_stress, py::arg("new_peak") = s.new_peak,
-                                           py::arg("peak_stress") = s.so_far.peak_stress,
-                                           py::arg("cracks") = s.world.crack_counts().total()));
-                    };
-                }
+                const RampObserver observer = ramp_observer(t.test(), on_sample);
                 return released([&] {
                     return strain_ramp(t.test(), {rate, ramp_steps, max_strain, stop_fraction, max_steps}, observer);
                 });
@@ -254,50 +300,61 @@ void bind_lab_test(py::module_& m) {
             py::arg("strain_rate"), py::arg("ramp_steps") = 2000, py::arg("max_strain") = 0.05, py::arg("stop_fraction") = 0.7,
             py::arg("max_steps") = 0, py::arg("on_sample") = py::none(),
             "Platens approach at strain_rate [1/s] until the stress falls below stop_fraction x peak after the peak\n"
-            "(0: never), max_strain, or max_steps (0: no limit). on_sample(dict) is called at each history sample of the\n"
-            "ramp with step, axial_strain, axial_stress [Pa], new_peak, peak_stress [Pa], cracks (test.world is live).")
+            "(0: never), max_strain, or max_steps (0: no limit). on_sample(dict) is called at each periodic history sample\n"
+            "of the ramp with step, physical_time [s], axial_strain, axial_stress [Pa], lateral_strain, cracks, the row's\n"
+            "columns, new_peak and peak_stress [Pa] (test.world is live); an exception it raises stops the ramp there.")
         .def(
             "stress_hold",
             [](PyLabTest& t, double stress, double duration, double servo_relaxation, double servo_max_velocity,
-               double hold_tolerance, double failure_strain, double failure_rate_factor, std::uint64_t rate_window) {
+               double hold_tolerance, double failure_strain, double failure_rate_factor, std::uint64_t rate_window,
+               const py::object& on_sample) {
                 if (!(stress > 0.0)) throw InputError("stress_hold: stress: expected a positive stress [Pa]");
                 if (!(duration > 0.0)) throw InputError("stress_hold: duration: expected a positive duration [s]");
                 StressHold s{stress, duration, {servo_relaxation, servo_max_velocity}, hold_tolerance, failure_strain,
                              failure_rate_factor, rate_window, 0};
+                const StageObserver observer(t.test(), on_sample);
                 return released([&] { return stress_hold(t.test(), s); });
             },
             py::arg("stress"), py::arg("duration"), py::arg("servo_relaxation") = 0.5, py::arg("servo_max_velocity") = 0.5,
             py::arg("hold_tolerance") = 0.02, py::arg("failure_strain") = 0.05, py::arg("failure_rate_factor") = 10.0,
-            py::arg("rate_window") = 10,
-            "The top platen's servo holds stress [Pa] for duration [s] of physical time (explicit, time-scaled), with\n"
-            "creep failure detection; a load stage of the history's stage column.")
+            py::arg("rate_window") = 10, py::arg("on_sample") = py::none(),
+            (std::string("The top platen's servo holds stress [Pa] for duration [s] of physical time (explicit, time-scaled), with\n"
+             "creep failure detection; a load stage of the history's stage column.") + kOnSample).c_str())
         .def(
             "strain_hold",
-            [](PyLabTest& t, double duration, std::uint64_t max_steps) {
+            [](PyLabTest& t, double duration, std::uint64_t max_steps, const py::object& on_sample) {
+                const StageObserver observer(t.test(), on_sample);
                 return released([&] { return strain_hold(t.test(), {duration, max_steps}); });
             },
-            py::arg("duration"), py::arg("max_steps") = 0, "Platens still for duration [s] of physical time (stress relaxation).")
+            py::arg("duration"), py::arg("max_steps") = 0, py::arg("on_sample") = py::none(),
+            (std::string("Platens still for duration [s] of physical time (stress relaxation).") + kOnSample).c_str())
         .def(
             "unload",
-            [](PyLabTest& t, double rate, double to_stress, std::uint64_t max_steps) {
+            [](PyLabTest& t, double rate, double to_stress, std::uint64_t max_steps, const py::object& on_sample) {
                 if (!(rate > 0.0)) throw InputError("unload: strain_rate: expected a positive rate [1/s]");
+                const StageObserver observer(t.test(), on_sample);
                 return released([&] { return unload(t.test(), {rate, to_stress, max_steps}); });
             },
-            py::arg("strain_rate"), py::arg("to_stress") = 0.0, py::arg("max_steps") = 0,
-            "Platens apart at strain_rate [1/s] until the axial stress is at or below to_stress [Pa].")
+            py::arg("strain_rate"), py::arg("to_stress") = 0.0, py::arg("max_steps") = 0, py::arg("on_sample") = py::none(),
+            (std::string("Platens apart at strain_rate [1/s] until the axial stress is at or below to_stress [Pa].") + kOnSample).c_str())
         .def(
             "consolidate",
-            [](PyLabTest& t, double stress, double tolerance, double unbalanced_ratio, std::uint64_t max_steps) {
+            [](PyLabTest& t, double stress, double tolerance, double unbalanced_ratio, std::uint64_t max_steps,
+               const py::object& on_sample) {
                 if (!(stress > 0.0)) throw InputError("consolidate: stress: expected a positive stress [Pa]");
+                const StageObserver observer(t.test(), on_sample);
                 return released([&] { return consolidate(t.test(), {stress, {0.5, 0.5}, tolerance, unbalanced_ratio, max_steps}); });
             },
             py::arg("stress"), py::arg("tolerance") = 0.02, py::arg("unbalanced_ratio") = 1e-3, py::arg("max_steps") = 200000,
-            "Isotropic consolidation to stress [Pa]: top platen and side walls under the servo (needs side_walls=True);\n"
-            "the confinement stays on for the stages that follow, the strains count from here.")
+            py::arg("on_sample") = py::none(),
+            (std::string("Isotropic consolidation to stress [Pa]: top platen and side walls under the servo (needs side_walls=True);\n"
+             "the confinement stays on for the stages that follow, the strains count from here.") + kOnSample).c_str())
         .def(
             "set_confinement",
             [](PyLabTest& t, double stress) { t.test().set_confinement({stress, {0.5, 0.5}}); }, py::arg("stress"),
             "Holds a lateral stress [Pa] with the side walls' servo from the next step on (needs side_walls=True).")
+        .def("release_confinement", [](PyLabTest& t) { t.test().release_confinement(); },
+             "No confining stress from the next step on: the side walls stop where they are (set_confinement holds one again).")
         .def_property_readonly("lateral_stress", [](PyLabTest& t) { return t.test().lateral_stress(); },
                                "mean normal stress of the side walls [Pa]")
         .def(

@@ -35,4 +35,5 @@ PYBIND11_MODULE(_creepdem, m) {
     bind_world(m);
     bind_lab_test(m);
     bind_analytic(m);
+    bind_lab_fit(m);
 }

@@ -199,6 +199,13 @@ void bind_world(py::module_& m) {
         .def_property_readonly("density", [](py::object s) { return array_view(s.cast<World&>().particles().density, s, false); }, "[kg/m^3]")
         .def_property_readonly("inv_mass", [](py::object s) { return array_view(s.cast<World&>().particles().inv_mass, s, false); },
                                "1/m [1/kg]; 0 = fixed")
+        .def_property_readonly("fx", [](py::object s) { return array_view(s.cast<World&>().particles().fx, s, false); },
+                               "unbalanced force of the last step, x [N]: contacts + gravity, before local damping (a fixed\n"
+                               "particle: its contacts only); 0 before the first step")
+        .def_property_readonly("fy", [](py::object s) { return array_view(s.cast<World&>().particles().fy, s, false); },
+                               "unbalanced force of the last step, y [N] (as fx)")
+        .def_property_readonly("moment", [](py::object s) { return array_view(s.cast<World&>().particles().moment, s, false); },
+                               "moment of the last step's contacts [N m], before local damping")
         .def_property_readonly("group", [](py::object s) { return array_view(s.cast<World&>().particles().group, s, true); })
         .def_property_readonly("id", [](py::object s) { return array_view(s.cast<World&>().particles().id, s, false); },
                                "stable user ids (survive re-ordering)")

@@ -30,6 +30,7 @@ from ._creepdem import (  # noqa: F401  (the public names of the package)
     Wall,
     World,
     analytic,
+    lab,
     load_specimen,
     model_names,
     obtain_specimen,

@@ -47,6 +47,9 @@ std::uint32_t BasicWorld<Models>::add_particle(double x, double y, double radius
     p_.radius.push_back(radius);
     p_.inv_mass.push_back(1.0 / mass);
     p_.inv_inertia.push_back(1.0 / inertia);
+    p_.fx.push_back(0.0);
+    p_.fy.push_back(0.0);
+    p_.moment.push_back(0.0);
     p_.density.push_back(density);
     p_.group.push_back(group);
     p_.id.push_back(index);
@@ -128,6 +131,7 @@ void BasicWorld<Models>::remove_particles(const std::vector<bool>& remove) {
     };
     compact(p_.x); compact(p_.y); compact(p_.vx); compact(p_.vy); compact(p_.theta); compact(p_.omega);
     compact(p_.radius); compact(p_.inv_mass); compact(p_.inv_inertia); compact(p_.density);
+    compact(p_.fx); compact(p_.fy); compact(p_.moment);
     compact(p_.group); compact(p_.id); compact(damping_work_);
     // The map is monotone, so tables stay sorted after renumbering.
     auto remap = [&](auto& tables, bool with_wall) {
@@ -179,6 +183,7 @@ void BasicWorld<Models>::sort_particles_spatially() {
     };
     permute(p_.x); permute(p_.y); permute(p_.vx); permute(p_.vy); permute(p_.theta); permute(p_.omega);
     permute(p_.radius); permute(p_.inv_mass); permute(p_.inv_inertia); permute(p_.density);
+    permute(p_.fx); permute(p_.fy); permute(p_.moment);
     permute(p_.group); permute(p_.id); permute(damping_work_);
     needs_search_ = true;
 }

@@ -33,7 +33,7 @@ void BasicWorld<Models>::state_fields(Archive& a) {
     raw(a, settings_);
     if constexpr (loading) settings_.threads = threads;
     for (auto* v : {&p_.x, &p_.y, &p_.vx, &p_.vy, &p_.theta, &p_.omega, &p_.radius, &p_.inv_mass, &p_.inv_inertia,
-                    &p_.density})
+                    &p_.fx, &p_.fy, &p_.moment, &p_.density})
         raw_vector(a, *v);
     raw_vector(a, p_.group);
     raw_vector(a, p_.id);

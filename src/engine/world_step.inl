@@ -228,6 +228,9 @@ void BasicWorld<Models>::integrate() {
     double* vy = p_.vy.data();
     double* th = p_.theta.data();
     double* w = p_.omega.data();
+    double* fx_out = p_.fx.data();
+    double* fy_out = p_.fy.data();
+    double* mz_out = p_.moment.data();
     const double* im = p_.inv_mass.data();
     const double* ii = p_.inv_inertia.data();
     const double* xr = x_ref_.data();
@@ -240,9 +243,9 @@ void BasicWorld<Models>::integrate() {
     int bad = 0;
 #pragma omp parallel for num_threads(threads_) schedule(static) if (n > kMinParallelItems) reduction(max : max_d2) reduction(| : bad)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if (im[i] == 0.0) continue;  // fixed particle
-        const double m = 1.0 / im[i];
-        double fx = m * gx, fy = m * gy, mz = 0.0;
+        const bool fixed = im[i] == 0.0;
+        const double m = fixed ? 0.0 : 1.0 / im[i];
+        double fx = m * gx, fy = m * gy, mz = 0.0;  // a fixed particle: its contacts only
         for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
             // Branch-free: body 2 adds the slot force, body 1 subtracts it (x (+/-1) is exact, so the
             // bits are those of fx +/- s.fx); the moment is m1 or m2 by index.
@@ -253,6 +256,10 @@ void BasicWorld<Models>::integrate() {
             fy += sgn * s.fy;
             mz += body2 ? s.m2 : s.m1;
         }
+        fx_out[i] = fx;
+        fy_out[i] = fy;
+        mz_out[i] = mz;
+        if (fixed) continue;
         const double dfx = -alpha * std::abs(fx) * sign(vx[i]);
         const double dfy = -alpha * std::abs(fy) * sign(vy[i]);
         const double dmz = -alpha * std::abs(mz) * sign(w[i]);

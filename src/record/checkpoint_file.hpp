@@ -22,7 +22,7 @@
 
 namespace creepdem {
 
-inline constexpr std::uint32_t kCheckpointFormat = 3;  // 2: step control remembers failed solves; 3: the VTK frame schedule
+inline constexpr std::uint32_t kCheckpointFormat = 4;  // 2: step control remembers failed solves; 3: the VTK frame schedule; 4: the grains' forces
 
 /// When and where a run saves itself.
 struct CheckpointPolicy {

@@ -47,3 +47,24 @@ def test_confinement_needs_side_walls(tmp_path, specimen_dir):
     test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=tmp_path)
     with pytest.raises(creepdem.InputError, match="side walls"):
         test.set_confinement(1e6)
+
+
+def test_a_lateral_unloading_path_and_the_release_of_the_side_walls(tmp_path, specimen_dir):
+    # sigma_1 held by the platen's servo while sigma_3 is lowered between holds (a stress path of the
+    # excavation kind), then the side walls released: they stop where they are.
+    sc = creepdem.scenario_from_dict(tiny_rock(specimen_dir / "tiny.csv"))
+    test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=tmp_path, columns=COLUMNS, side_walls=True)
+    test.relax()
+    test.consolidate(2e6)
+    test.stress_hold(stress=4e6, duration=2e-3)
+    test.set_confinement(1e6)
+    held = test.stress_hold(stress=4e6, duration=4e-3)
+    assert held.stop == creepdem.HoldStop.DONE
+    assert test.lateral_stress == pytest.approx(1e6, rel=0.1)
+    assert test.gauges()["axial_stress"] == pytest.approx(4e6, rel=0.05)
+    test.release_confinement()
+    sides = [w for k, w in enumerate(test.world.walls) if k not in (test.top, test.bottom)]
+    before = [w.displacement for w in sides]
+    test.strain_hold(duration=1e-3)
+    assert [w.displacement for w in sides] == before
+    assert all(w.velocity == (0.0, 0.0) for w in sides)

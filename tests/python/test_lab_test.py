@@ -78,3 +78,55 @@ def test_brazilian_disc_strength_is_finite_positive_and_reproducible(tmp_path, s
     assert first == again  # deterministic: the same bits
     # A bonded disc fails in indirect tension below the bonds' tensile strength (30 MPa).
     assert first < 30e6
+
+
+def test_every_stage_calls_its_observer_once_per_history_row(tmp_path, specimen_dir):
+    d = tiny_rock(specimen_dir / "tiny.csv")
+    sc = creepdem.scenario_from_dict(d)
+    test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=tmp_path, columns=UNIAXIAL_COLUMNS)
+
+    def observed(stage, **kwargs):
+        seen = []
+        before = len(test.history["step"])
+        result = stage(on_sample=seen.append, **kwargs)
+        h = test.history
+        rows = len(h["step"]) - before
+        # Every row the stage added was seen, in order, with its values and the live gauges.
+        assert len(seen) == rows > 0, stage.__name__
+        for k, sample in enumerate(seen):
+            assert sample["step"] == h["step"][before + k]
+            assert sample["axial_stress"] == h["axial_stress"][before + k]
+            assert sample["cracks"] == h["cracks"][before + k]
+        return result, seen
+
+    test.relax()  # adds no row, so it takes no observer
+    test.sample()
+    # (the ramp's observer sees its periodic samples with the peak: tested above)
+    test.strain_ramp(strain_rate=0.5, max_strain=0.002, stop_fraction=0.0)
+    _, held = observed(test.strain_hold, duration=2e-3)
+    assert held[-1]["axial_stress"] <= held[0]["axial_stress"] * 1.01  # a strain hold does not load
+    unloaded, seen = observed(test.unload, strain_rate=0.5, to_stress=1e6)
+    assert seen[-1]["axial_stress"] == unloaded.stress_at_end
+    observed(test.stress_hold, stress=2e6, duration=2e-3)
+
+
+def test_an_exception_in_an_observer_stops_the_stage_and_leaves_the_test_usable(tmp_path, specimen_dir):
+    d = tiny_rock(specimen_dir / "tiny.csv")
+    sc = creepdem.scenario_from_dict(d)
+    test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=tmp_path, columns=UNIAXIAL_COLUMNS)
+    test.relax()
+
+    class Enough(Exception):
+        pass
+
+    def stop_at_third(sample, calls=[]):
+        calls.append(sample["step"])
+        if len(calls) == 3:
+            raise Enough(sample["step"])
+
+    with pytest.raises(Enough):
+        test.strain_hold(duration=1.0, on_sample=stop_at_third)
+    step = test.world.step_count
+    test.sample()  # the test goes on, and the observer is gone
+    test.strain_hold(duration=1e-4)
+    assert test.world.step_count > step

@@ -22,11 +22,15 @@ def test_physical_time_ramp_moves_at_the_rate(tmp_path, specimen_dir):
     t0 = solver.time
     test.sample()
     rate = 6.67e-6  # 0.04 mm/min over 100 mm
-    ramp = solver.strain_ramp(strain_rate=rate, max_steps=20, strain_increment=1e-4)
+    seen = []
+    ramp = solver.strain_ramp(strain_rate=rate, max_steps=20, strain_increment=1e-4, on_sample=seen.append)
     assert ramp.stop == creepdem.RampStop.STEP_LIMIT
     assert ramp.steps == 20
     h = test.history
     rows = slice(ramp.first_row + 1, ramp.last_row + 1)
+    # The observer saw each loading step's row, with the physical clock and the peak so far.
+    assert [s["physical_time"] for s in seen] == list(h["physical_time"][rows])
+    assert all(s["new_peak"] for s in seen) and seen[-1]["peak_stress"] == ramp.peak_stress
     strain = h["axial_strain"][rows] - h["axial_strain"][ramp.first_row]
     elapsed = h["physical_time"][rows] - t0
     assert len(strain) == 20

@@ -169,6 +169,7 @@ RockGauges LabTest::sample() {
     }
     recorder_.sample(rock_.world, row_);
     last_ = {rock_.world.step_count(), t, g, cracks.total()};
+    if (sample_observer_) sample_observer_();
     if (interrupt_check_) interrupt_check_();
     return g;
 }
@@ -194,6 +195,12 @@ void LabTest::set_confinement(const Confinement& c) {
         throw InputError("LabTest: a confining stress needs the specimen's side walls (add_confining_walls)");
     if (!(c.stress > 0.0)) throw InputError("confining_stress: expected a positive stress [Pa]");
     confinement_ = c;
+}
+
+void LabTest::release_confinement() {
+    confinement_.reset();
+    if (rock_.left_wall) rock_.world.walls()[*rock_.left_wall].velocity = {0.0, 0.0};
+    if (rock_.right_wall) rock_.world.walls()[*rock_.right_wall].velocity = {0.0, 0.0};
 }
 
 double LabTest::lateral_stress() const {

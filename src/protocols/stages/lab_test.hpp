@@ -84,6 +84,8 @@ public:
     void servo_top_platen(double stress, const ServoSettings& servo);
     /// Holds `c` from the next step on (the rock needs its side walls: add_confining_walls).
     void set_confinement(const Confinement& c);
+    /// No confining stress from the next step on: the side walls stop where they are.
+    void release_confinement();
     [[nodiscard]] const std::optional<Confinement>& confinement() const { return confinement_; }
     /// Mean normal stress of the two side walls on the grains [Pa] (0 without side walls).
     [[nodiscard]] double lateral_stress() const;
@@ -104,6 +106,10 @@ public:
     /// Called at every history sample, a step boundary: it may throw to stop the running stage there
     /// (the Python API raises KeyboardInterrupt through it on Ctrl-C). The world stays consistent.
     void set_interrupt_check(std::function<void()> check) { interrupt_check_ = std::move(check); }
+    /// Called after every history row, before the interrupt check: an observer of the running stage
+    /// (the Python API's on_sample) reads the test and the world there; empty = none. It may throw to
+    /// stop the stage, as the interrupt check may.
+    void set_sample_observer(std::function<void()> observer) { sample_observer_ = std::move(observer); }
 
     /// Sets a stage value column (ignored when the history has no such column).
     void set_value(std::string_view name, double value);
@@ -186,6 +192,7 @@ private:
     double frame_spacing_ = 0.0, next_frame_at_ = 0.0;
     std::vector<std::uint64_t> progress_frames_;
     std::function<void()> interrupt_check_;
+    std::function<void()> sample_observer_;
     std::optional<Confinement> confinement_;
 
     // Checkpoints.

@@ -97,6 +97,8 @@ public:
     /// After relaxation. Checks that the problem is quasi-static (the shortest viscous time >= 100 x the
     /// elastic wave transit time; InputError otherwise) and holds the test's clock from here.
     PhysicalTimeCreep(LabTest& test, const PhysicalTimeSettings& settings);
+    /// The test it runs on.
+    [[nodiscard]] LabTest& test() { return test_; }
 
     /// One load stage (LabTest::begin_load_stage is called here): load change, then creep steps.
     PhysicalTimeHoldResult hold(double stress, double duration);
