@@ -15,8 +15,10 @@ creepdem_add_floor(run       PUBLIC creepdem_scenario PRIVATE creepdem_protocols
 creepdem_add_floor(calibrate PUBLIC creepdem_lab creepdem_run PRIVATE creepdem_protocols)
 creepdem_add_floor(sweep     PUBLIC creepdem_scenario creepdem_io)
 if(CREEPDEM_MPI AND MPI_CXX_FOUND)
-  target_link_libraries(creepdem_sweep PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(creepdem_sweep PRIVATE CREEPDEM_HAVE_MPI)
+  foreach(floor sweep calibrate)  # sweeps and calibrations run over the ranks of an mpirun job
+    target_link_libraries(creepdem_${floor} PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(creepdem_${floor} PRIVATE CREEPDEM_HAVE_MPI)
+  endforeach()
 endif()
 target_compile_definitions(creepdem_record PRIVATE CREEPDEM_VERSION="${PROJECT_VERSION}")
 

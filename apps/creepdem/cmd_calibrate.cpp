@@ -5,9 +5,12 @@
 #include <memory>
 #include <string>
 
+#include "calibrate/calibration_ranks.hpp"
 #include "calibrate/creep_calibration.hpp"
 #include "calibrate/ucs_calibration.hpp"
 #include "commands.hpp"
+#include "core/error.hpp"
+#include "core/mpi_launch.hpp"
 #include "lab_options.hpp"
 #include "number_checks.hpp"
 
@@ -32,7 +35,16 @@ void register_calibrate(CLI::App& app, Action& action) {
     cmd->add_option("--max-runs", o->targets.max_runs, "UCS runs at most, the first included (default 8)");
     cmd->add_option("--threads", o->threads, "OpenMP threads per run (default 1)")->check(whole_number(1));
     cmd->add_option("--out", o->out, "output directory")->required();
-    cmd->callback([o, &action] { action = [o] { return calibrate::run_ucs_calibration(*o); }; });
+    cmd->callback([o, &action] {
+        action = [o] {
+            if (started_by_mpirun()) {
+                throw InputError("calibrate: its runs form a chain (each run's factors come from the runs before it), so more "
+                                 "ranks cannot run them at once; run it without mpirun, with --threads N for a faster run "
+                                 "(calibrate-creep runs its Jacobian runs over the ranks)");
+            }
+            return calibrate::run_ucs_calibration(*o);
+        };
+    });
 
     // The creep part (docs/calibration.md section 9.2), registered here beside the UCS part.
     auto c = std::make_shared<calibrate::CreepCalibrationOptions>();
@@ -81,6 +93,7 @@ void register_calibrate(CLI::App& app, Action& action) {
         c->targets.jacobian = *jacobian == "runs" ? calibrate::InitialJacobian::Runs : calibrate::InitialJacobian::Analytic;
         action = [c, lab_file, lab_read] {
             if (!lab_file->empty()) c->lab = read_staged_lab_curve(*lab_file, *lab_read);  // before any run
+            const calibrate::RankSession ranks;  // under mpirun: the runs of each batch over the ranks
             return calibrate::run_creep_calibration(*c);
         };
     });

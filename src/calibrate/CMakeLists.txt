@@ -5,4 +5,5 @@ target_sources(creepdem_calibrate PRIVATE
   creep_secant.cpp
   creep_calibration.cpp
   creep_verification.cpp
+  calibration_ranks.cpp
 )

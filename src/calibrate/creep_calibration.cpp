@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "calibrate/creep_verification.hpp"
+#include "calibrate/calibration_ranks.hpp"
 #include "calibrate/parallel_runs.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -207,8 +208,14 @@ int run_creep_calibration(const CreepCalibrationOptions& o) {
             throw InputError(fmt::format("--match-tolerance must be > 0, got {}", o.match_tolerance));
         }
     }
-    const double phi = creep_share(base, protocol.time_scale, o.threads);  // also makes the specimen once, before any run
-    prepare_output_directory(o.out);
+    // Makes the specimen once, before any run: rank 0 under mpirun, the other ranks then read it.
+    const bool root = calibration_rank() == 0;
+    if (!root) wait_for_all_ranks();
+    const double phi = creep_share(base, protocol.time_scale, o.threads);
+    if (root) {
+        prepare_output_directory(o.out);
+        wait_for_all_ranks();
+    }
 
     std::printf("creepdem calibrate-creep: %s to %s\n  stage %.4g MPa for %.4g h (time scale %.3g); share of Burgers "
                 "contacts phi = %.4f; tolerance %.3g %%\n",
@@ -306,6 +313,7 @@ int run_creep_calibration(const CreepCalibrationOptions& o) {
     std::printf("  %s after %zu run(s); best run %d: modulus x %.5f, viscosity x %.5f\n",
                 result.converged ? "converged" : "NOT converged", result.steps.size(), best.run, best.modulus_factor,
                 best.viscosity_factor);
+    if (!root) return result.converged ? kExitOk : kExitSimulationFailure;  // rank 0 writes the report
     bool verification_ran = true;
     if (o.lab && o.verify) {
         VerificationOptions vo;

@@ -24,12 +24,6 @@
 
 namespace creepdem {
 
-bool started_by_mpirun() {
-    const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
-    if (!size) size = std::getenv("PMI_SIZE");
-    return size && std::atoi(size) > 1;
-}
-
 #ifndef CREEPDEM_HAVE_MPI
 
 int run_sweep_mpi(const SweepDef&, const SweepOptions&) {

@@ -14,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/mpi_launch.hpp"
 #include "sweep/sweep_definition.hpp"
 
 namespace creepdem {
@@ -77,8 +78,7 @@ void write_sweep_outputs(const SweepDef& def, const SweepOptions& options, const
 /// 130 when interrupted).
 int run_sweep(const SweepDef& def, const SweepOptions& options);
 
-/// Under mpirun (sweep_mpi.cpp): whether this process is one of several MPI ranks, and the runs.
-bool started_by_mpirun();
+/// Under mpirun (core/mpi_launch.hpp tells): the runs over the ranks (sweep_mpi.cpp).
 int run_sweep_mpi(const SweepDef& def, const SweepOptions& options);
 
 }  // namespace creepdem

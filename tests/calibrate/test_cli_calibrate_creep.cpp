@@ -136,6 +136,57 @@ nlohmann::json read_json(const fs::path& path) {
     return nlohmann::json::parse(in);
 }
 
+// Under mpirun the runs of a batch are dealt out over the ranks (calibration_ranks.hpp): with the
+// Jacobian made of runs (3 at once), 3 ranks give the report of one process, every number to the bit.
+TEST(CalibrateCreepCli, OverMpiRanksGivesTheReportOfOneProcess) {
+    test::ScratchDir dir("calibcreepcli");
+    write(dir / "fit.json", kFit);
+    write(dir / "creep.toml", kScenario);
+    std::string err;
+    const std::string args = "calibrate-creep creep.toml --fit fit.json --jacobian runs --max-iterations 1";
+    const int one = run(dir, args + " --jobs 1 --out one", err);
+    ASSERT_TRUE(one == 0 || one == 1) << one << "\n" << err;
+    const std::string mpirun = fmt::format(
+        "cd '{}' && OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_WAIT_POLICY=PASSIVE mpirun --oversubscribe "
+        "-np 3 '{}' {} --out mpi >mpi_stdout 2>mpi_stderr",
+        dir.path().string(), CREEPDEM_BINARY, args);
+    const int status = std::system(mpirun.c_str());
+    std::ifstream in(dir / "mpi_stderr");
+    const std::string mpi_err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (mpi_err.find("built without MPI") != std::string::npos || !WIFEXITED(status) || WEXITSTATUS(status) == 127)
+        GTEST_SKIP() << "no MPI: " << mpi_err;
+    ASSERT_EQ(WEXITSTATUS(status), one) << mpi_err;
+    const auto a = read_json(dir / "one" / "calibration.json");
+    const auto b = read_json(dir / "mpi" / "calibration.json");
+    ASSERT_EQ(a["runs"].size(), 3u);  // the base run and the two Jacobian runs: one batch of 3, one per rank
+    EXPECT_EQ(a["runs"].dump(), b["runs"].dump());
+    EXPECT_EQ(a["calibrated_parameters"].dump(), b["calibrated_parameters"].dump());
+    EXPECT_EQ(a["initial_jacobian"].dump(), b["initial_jacobian"].dump());
+    for (int k = 1; k <= 3; ++k) EXPECT_TRUE(fs::exists(dir / "mpi" / fmt::format("run_{}", k) / "summary.json")) << k;
+    // Rank 0 alone prints the table: one header line, not three.
+    std::ifstream out(dir / "mpi_stdout");
+    const std::string table((std::istreambuf_iterator<char>(out)), std::istreambuf_iterator<char>());
+    std::size_t headers = 0;
+    for (std::size_t at = table.find("iter  run"); at != std::string::npos; at = table.find("iter  run", at + 1)) ++headers;
+    EXPECT_EQ(headers, 1u) << table;
+}
+
+TEST(CalibrateCreepCli, TheUcsCalibrationUnderMpirunSaysWhyItCannotUseTheRanks) {
+    test::ScratchDir dir("calibcreepcli");
+    write(dir / "ucs.toml", "name = \"x\"\n");
+    // Started as one of 3 ranks (the variable mpirun sets): refused before the scenario is read.
+    const std::string cmd = fmt::format(
+        "cd '{}' && OMPI_COMM_WORLD_SIZE=3 '{}' calibrate ucs.toml --target-E 1e9 --target-ucs 1e7 --out cal 2>stderr",
+        dir.path().string(), CREEPDEM_BINARY);
+    const int status = std::system(cmd.c_str());
+    std::ifstream in(dir / "stderr");
+    const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << err;
+    EXPECT_NE(err.find("form a chain"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir / "cal"));
+}
+
 TEST(CalibrateCreepCli, BadLabFileExitsTwoBeforeAnyRun) {
     test::ScratchDir dir("calibcreepcli");
     write(dir / "fit.json", kFit);

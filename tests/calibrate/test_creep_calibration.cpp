@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -212,6 +214,36 @@ TEST(ParallelRuns, ResultsFollowTheIndexNotTheFinishingOrder) {
         EXPECT_STREQ(e.what(), "run 1");
     }
     EXPECT_EQ(done.load(), 4);
+}
+
+TEST(ParallelRuns, OutcomesCrossRanksWithTheirBitsAndTheirKind) {
+    // What one rank sends the others (parallel_runs.hpp): a result's bytes, or an error with its kind
+    // and message, read back as they were.
+    struct Measures {
+        double a, b;
+    };
+    const Measures m{0.1 + 0.2, -1e-300};
+    Measures back{0.0, 0.0};
+    std::exception_ptr error;
+    detail::decode_outcome(detail::encode_outcome(&m, nullptr), back, error);
+    EXPECT_FALSE(error);
+    EXPECT_EQ(std::memcmp(&back, &m, sizeof m), 0);
+    const auto kind_of = [&](std::exception_ptr thrown) -> std::string {
+        std::exception_ptr e;
+        detail::decode_outcome(detail::encode_outcome(&m, thrown), back, e);
+        try {
+            std::rethrow_exception(e);
+        } catch (const InputError& x) {
+            return std::string("input: ") + x.what();
+        } catch (const SimulationError& x) {
+            return std::string("simulation: ") + x.what();
+        } catch (const std::exception& x) {
+            return std::string("other: ") + x.what();
+        }
+    };
+    EXPECT_EQ(kind_of(std::make_exception_ptr(InputError("bad key"))), "input: bad key");
+    EXPECT_EQ(kind_of(std::make_exception_ptr(SimulationError("blew up"))), "simulation: blew up");
+    EXPECT_EQ(kind_of(std::make_exception_ptr(std::logic_error("bug"))), "other: bug");
 }
 
 }  // namespace
