@@ -7,9 +7,42 @@
 // body 2 along +n); fs is the shear force on body 2 along +t; moment is a moment on body 2 (body 1 gets
 // -moment), used by bonds only.
 
+#include <cmath>
 #include <limits>
 
 namespace creepdem {
+
+/// Where two disks meet (docs/engine.md "One cycle"): the unit normal from body 1 to body 2, the
+/// overlap R1 + R2 - d (> 0 when touching) and the arms R - overlap/2 from each centre to the contact
+/// point. The one place this is computed: the force loop, the crack log and the contact views use it,
+/// so a crack sits where its bond's forces acted, to the bit.
+struct PairGeometry {
+    double nx, ny;      ///< unit normal, body 1 -> body 2
+    double overlap;     ///< [m]
+    double arm1, arm2;  ///< centre of body 1 (2) to the contact point [m]
+};
+
+inline PairGeometry pair_geometry(double x1, double y1, double r1, double x2, double y2, double r2) {
+    const double dx = x2 - x1, dy = y2 - y1;
+    const double dist = std::sqrt(dx * dx + dy * dy);
+    const double overlap = r1 + r2 - dist;
+    return {dx / dist, dy / dist, overlap, r1 - 0.5 * overlap, r2 - 0.5 * overlap};
+}
+
+/// A disk of radius r centred at (cx, cy) on a wall whose closest point to the centre is (qx, qy): the
+/// unit normal from the wall to the disk, the overlap r - d and the disk's arm to the contact point.
+struct WallGeometry {
+    double nx, ny;   ///< unit normal, wall -> disk
+    double overlap;  ///< [m]
+    double arm;      ///< [m]
+};
+
+inline WallGeometry wall_geometry(double cx, double cy, double r, double qx, double qy) {
+    const double dx = cx - qx, dy = cy - qy;
+    const double dist = std::sqrt(dx * dx + dy * dy);
+    const double overlap = r - dist;
+    return {dx / dist, dy / dist, overlap, r - 0.5 * overlap};
+}
 
 /// Fixed geometry of a contact when it is created (used to derive per-contact constants such as
 /// kn = A E*/L of the deformability method).

@@ -51,6 +51,8 @@ EnergyBalance BasicWorld<Models>::energy() const {
         using M = typename std::remove_reference_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto [i, j] = t.pair[k];
+            // hypot, not pair_geometry: the summaries' energies (and so the recorded result hashes) are of
+            // this rounding; pair_geometry's sqrt moves them in the last bits
             const double overlap = p_.radius[i] + p_.radius[j] - std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]);
             strain += M::strain_energy(t.state[k], overlap);
             friction += M::friction_energy(t.state[k]);
@@ -149,15 +151,11 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
         using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto [i, j] = t.pair[k];
-            const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-            const double dist = std::hypot(dx, dy);
-            const double overlap = p_.radius[i] + p_.radius[j] - dist;
             const auto& s = t.state[k];
             const bool bond = shown == ContactsShown::loaded_and_bonds && M::persists(s);
             if (s.fn == 0.0 && s.fs == 0.0 && !bond) continue;
-            const double nx = dx / dist, ny = dy / dist;
-            const double a = p_.radius[i] - 0.5 * overlap;
-            ContactView v{i, j, false, model, nx, ny, overlap, s.fn, s.fs, p_.x[i] + a * nx, p_.y[i] + a * ny};
+            const PairGeometry g = pair_geometry(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]);
+            ContactView v{i, j, false, model, g.nx, g.ny, g.overlap, s.fn, s.fs, p_.x[i] + g.arm1 * g.nx, p_.y[i] + g.arm1 * g.ny};
             detail::describe_bond<M>(s, v);
             f(v);
         }
@@ -169,11 +167,9 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
             const auto& s = t.state[k];
             if (s.fn == 0.0 && s.fs == 0.0) continue;
             const Wall& w = walls_[wi];
-            const Vec2 c{p_.x[i], p_.y[i]};
-            const Vec2 q = closest_point_on_segment(w.p0, w.p1, c);
-            const double dist = length(c - q);
-            const double nx = (c.x - q.x) / dist, ny = (c.y - q.y) / dist;
-            ContactView v{i, wi, true, model, nx, ny, p_.radius[i] - dist, s.fn, s.fs, q.x, q.y};
+            const Vec2 q = closest_point_on_segment(w.p0, w.p1, Vec2{p_.x[i], p_.y[i]});
+            const WallGeometry g = wall_geometry(p_.x[i], p_.y[i], p_.radius[i], q.x, q.y);
+            ContactView v{i, wi, true, model, g.nx, g.ny, g.overlap, s.fn, s.fs, q.x, q.y};
             detail::describe_bond<M>(s, v);
             f(v);
         }

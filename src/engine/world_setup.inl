@@ -103,13 +103,13 @@ ContactGeometry BasicWorld<Models>::geometry(std::uint32_t i, std::uint32_t j, b
         g.radius2 = p_.radius[i];
         g.mass_eff = 1.0 / p_.inv_mass[i];
         const Wall& w = walls_[j];
-        const Vec2 c{p_.x[i], p_.y[i]};
-        g.gap = length(c - closest_point_on_segment(w.p0, w.p1, c)) - p_.radius[i];
+        const Vec2 q = closest_point_on_segment(w.p0, w.p1, Vec2{p_.x[i], p_.y[i]});
+        g.gap = -wall_geometry(p_.x[i], p_.y[i], p_.radius[i], q.x, q.y).overlap;
     } else {
         g.radius1 = p_.radius[i];
         g.radius2 = p_.radius[j];
         g.mass_eff = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-        g.gap = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]) - p_.radius[i] - p_.radius[j];
+        g.gap = -pair_geometry(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]).overlap;
     }
     return g;
 }

@@ -21,16 +21,13 @@ void BasicWorld<Models>::log_cracks(ContactTable<M>& table) {
         if (!M::crack_pending(table.state[k])) continue;
         const CrackReport r = M::take_crack(table.state[k]);
         const auto [i, j] = table.pair[k];
-        const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
-        const double dist = std::sqrt(dx * dx + dy * dy);
-        const double nx = dx / dist, ny = dy / dist;
-        const double a = p_.radius[i] - 0.5 * (p_.radius[i] + p_.radius[j] - dist);  // arm of body 1, as in compute_forces
+        const PairGeometry g = pair_geometry(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]);
         Crack c;
         c.step = steps_;
         c.time = time_;
-        c.x = p_.x[i] + a * nx;
-        c.y = p_.y[i] + a * ny;
-        c.angle_deg = crack_angle_deg(nx, ny);
+        c.x = p_.x[i] + g.arm1 * g.nx;  // the contact point of the forces that broke it
+        c.y = p_.y[i] + g.arm1 * g.ny;
+        c.angle_deg = crack_angle_deg(g.nx, g.ny);
         c.type = r.type;
         c.id1 = p_.id[i];
         c.id2 = p_.id[j];
@@ -149,16 +146,14 @@ void BasicWorld<Models>::compute_forces() {
 #pragma omp parallel for num_threads(threads_) schedule(static) if (count > kMinParallelItems) reduction(| : broke)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             const std::uint32_t i = pairs[k].i, j = pairs[k].j;
-            const double dx = px[j] - px[i], dy = py[j] - py[i];
-            const double dist = std::sqrt(dx * dx + dy * dy);
-            const double nx = dx / dist, ny = dy / dist;  // t = (-ny, nx)
-            const double overlap = pr[i] + pr[j] - dist;
-            const double ai = pr[i] - 0.5 * overlap, aj = pr[j] - 0.5 * overlap;  // arms to the contact point
+            const PairGeometry g = pair_geometry(px[i], py[i], pr[i], px[j], py[j], pr[j]);
+            const double nx = g.nx, ny = g.ny;  // t = (-ny, nx)
+            const double ai = g.arm1, aj = g.arm2;
             const double dvx = pvx[j] - pvx[i], dvy = pvy[j] - pvy[i];
             ContactKinematics kin;
             kin.nx = nx;
             kin.ny = ny;
-            kin.overlap = overlap;
+            kin.overlap = g.overlap;
             kin.vn = dvx * nx + dvy * ny;
             kin.vs = -dvx * ny + dvy * nx - (pw[j] * aj + pw[i] * ai);
             kin.dun = -kin.vn * dt;
@@ -183,18 +178,15 @@ void BasicWorld<Models>::compute_forces() {
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             const std::uint32_t i = t.pair[k].i;
             const Wall& w = walls_[t.pair[k].j];
-            const Vec2 c{px[i], py[i]};
-            const Vec2 q = closest_point_on_segment(w.p0, w.p1, c);
-            const double dx = c.x - q.x, dy = c.y - q.y;
-            const double dist = std::sqrt(dx * dx + dy * dy);
-            const double nx = dx / dist, ny = dy / dist;  // wall -> ball
-            const double overlap = pr[i] - dist;
-            const double aj = pr[i] - 0.5 * overlap;
+            const Vec2 q = closest_point_on_segment(w.p0, w.p1, Vec2{px[i], py[i]});
+            const WallGeometry g = wall_geometry(px[i], py[i], pr[i], q.x, q.y);
+            const double nx = g.nx, ny = g.ny;  // wall -> ball
+            const double aj = g.arm;
             const double dvx = pvx[i] - w.velocity.x, dvy = pvy[i] - w.velocity.y;
             ContactKinematics kin;
             kin.nx = nx;
             kin.ny = ny;
-            kin.overlap = overlap;
+            kin.overlap = g.overlap;
             kin.vn = dvx * nx + dvy * ny;
             kin.vs = -dvx * ny + dvy * nx - pw[i] * aj;
             kin.dun = -kin.vn * dt;
