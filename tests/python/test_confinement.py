@@ -55,7 +55,11 @@ def test_a_lateral_unloading_path_and_the_release_of_the_side_walls(tmp_path, sp
     sc = creepdem.scenario_from_dict(tiny_rock(specimen_dir / "tiny.csv"))
     test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=tmp_path, columns=COLUMNS, side_walls=True)
     test.relax()
-    test.consolidate(2e6)
+    test.sample()
+    seen = []
+    consolidated = test.consolidate(2e6, on_sample=seen.append)
+    assert len(seen) == consolidated.last_row - consolidated.first_row > 0  # each of its rows observed
+    assert seen[-1]["lateral_stress"] == pytest.approx(consolidated.lateral_stress)
     test.stress_hold(stress=4e6, duration=2e-3)
     test.set_confinement(1e6)
     held = test.stress_hold(stress=4e6, duration=4e-3)

@@ -41,3 +41,28 @@ def test_physical_time_ramp_moves_at_the_rate(tmp_path, specimen_dir):
     assert np.all(np.diff(h["axial_stress"][rows]) > 0.0)  # elastic, before the peak
     with pytest.raises(creepdem.InputError, match="strain_increment"):
         solver.strain_ramp(strain_rate=rate, strain_increment=0.5)
+
+
+def test_a_physical_time_hold_calls_its_observer_at_each_row_and_creeps(tmp_path, specimen_dir):
+    # The tiny specimen with the Burger's Bonded Model (creep group R >= 0.45 mm, Table 7's Burgers
+    # contacts): a 2 MPa hold of 2 h in physical time. Under a constant load the specimen creeps, so the
+    # strain never falls from row to row of the hold.
+    d = tiny_rock(specimen_dir / "tiny.csv")
+    d["contacts"].update({"creep_group_radius": 0.45e-3, "creep_contacts": "either",
+                          "creep": {"model": "burgers", "kelvin_modulus": 0.1e9, "kelvin_viscosity": 2.16e11,
+                                    "maxwell_modulus": 0.1e9, "maxwell_viscosity": 2.16e12, "friction": 0.5}})
+    sc = creepdem.scenario_from_dict(d)
+    test = creepdem.LabTest(sc, creepdem.obtain_specimen(sc), out_dir=tmp_path, columns=COLUMNS)
+    assert test.creep_contacts > 0
+    test.relax()
+    solver = test.physical_time_creep()
+    test.sample()
+    seen = []
+    held = solver.hold(stress=2e6, duration=7200.0, on_sample=seen.append)
+    assert held.stop == creepdem.HoldStop.DONE
+    h = test.history
+    rows = slice(held.record.first_row + 1, held.record.last_row + 1)
+    assert [s["physical_time"] for s in seen] == list(h["physical_time"][rows])
+    creep = [s["axial_strain"] for s in seen if s["physical_time"] > seen[0]["physical_time"]]
+    assert len(creep) >= 3 and np.all(np.diff(creep) >= 0.0) and creep[-1] > creep[0]
+    assert seen[-1]["physical_time"] == pytest.approx(solver.time)
