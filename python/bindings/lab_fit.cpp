@@ -19,8 +19,6 @@ namespace {
 
 using Values = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-py::array_t<double> as_array(const std::vector<double>& v) { return array_copy(v); }
-
 // The curve from three arrays, checked as the CSV reader checks a file: one length, finite values,
 // strictly increasing times; errors name the array and the index.
 lab::LabCurve curve_from_arrays(const Values& time, const Values& stress, const Values& strain) {
@@ -86,7 +84,7 @@ py::dict fit_dict(const lab::StagedCurve& staged, const lab::FitResult& f) {
     return py::dict(py::arg("model") = lab::model_name(f.model), py::arg("parameters") = parameters,
                     py::arg("standard_errors") = errors, py::arg("units") = units, py::arg("correlation") = correlation,
                     py::arg("identifiable") = f.identifiable, py::arg("residual_sigma") = f.residual_sigma,
-                    py::arg("model_strain") = as_array(f.model_strain), py::arg("errors") = errors_dict(f.errors),
+                    py::arg("model_strain") = array_copy(f.model_strain), py::arg("errors") = errors_dict(f.errors),
                     py::arg("stages") = stages, py::arg("starts") = f.starts, py::arg("status") = f.status);
 }
 
@@ -100,8 +98,8 @@ void bind_lab_fit(py::module_& m) {
         [](const std::filesystem::path& path, const std::string& time_unit, const std::string& stress_unit,
            const std::string& strain_unit) {
             const lab::LabCurve c = lab::read_lab_curve(path, {time_unit, stress_unit, strain_unit});
-            return py::dict(py::arg("time") = as_array(c.time), py::arg("stress") = as_array(c.stress),
-                            py::arg("strain") = as_array(c.strain));
+            return py::dict(py::arg("time") = array_copy(c.time), py::arg("stress") = array_copy(c.stress),
+                            py::arg("strain") = array_copy(c.strain));
         },
         py::arg("path"), py::arg("time_unit") = "", py::arg("stress_unit") = "", py::arg("strain_unit") = "",
         "A lab creep curve from CSV (columns by name with their unit, e.g. time_h, stress_MPa, strain_percent; a\n"
