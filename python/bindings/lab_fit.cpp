@@ -37,7 +37,7 @@ lab::LabCurve curve_from_arrays(const Values& time, const Values& stress, const 
     c.stress.assign(stress.data(), stress.data() + n);
     c.strain.assign(strain.data(), strain.data() + n);
     for (std::size_t k = 0; k < n; ++k) {
-        c.line_numbers.push_back(k);
+        c.line_numbers.push_back(k);  // no file: where a report names a line, it is the array index
         for (const auto& [name, v] : {std::pair{"time", c.time[k]}, {"stress", c.stress[k]}, {"strain", c.strain[k]}})
             if (!std::isfinite(v)) throw InputError(fmt::format("fit_creep: {}[{}] = {}: expected a finite number", name, k, v));
         if (k > 0 && !(c.time[k] > c.time[k - 1]))

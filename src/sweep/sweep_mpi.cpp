@@ -6,7 +6,6 @@
 // on a file system that every rank sees, as a cluster's home or scratch is.
 #include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <thread>
 
