@@ -14,19 +14,32 @@ namespace creepdem {
 
 /// Where two disks meet (docs/engine.md "One cycle"): the unit normal from body 1 to body 2, the
 /// overlap R1 + R2 - d (> 0 when touching) and the arms R - overlap/2 from each centre to the contact
-/// point. The one place this is computed: the force loop, the crack log and the contact views use it,
-/// so a crack sits where its bond's forces acted, to the bit.
+/// point, from their distance d. The one place this is computed: the force loop and the crack log use
+/// pair_geometry (d by sqrt), so a crack sits where its bond's forces acted, to the bit; the contact
+/// views use pair_geometry_hypot.
 struct PairGeometry {
     double nx, ny;      ///< unit normal, body 1 -> body 2
     double overlap;     ///< [m]
     double arm1, arm2;  ///< centre of body 1 (2) to the contact point [m]
 };
 
-inline PairGeometry pair_geometry(double x1, double y1, double r1, double x2, double y2, double r2) {
-    const double dx = x2 - x1, dy = y2 - y1;
-    const double dist = std::sqrt(dx * dx + dy * dy);
+inline PairGeometry pair_geometry_at(double dx, double dy, double dist, double r1, double r2) {
     const double overlap = r1 + r2 - dist;
     return {dx / dist, dy / dist, overlap, r1 - 0.5 * overlap, r2 - 0.5 * overlap};
+}
+
+inline PairGeometry pair_geometry(double x1, double y1, double r1, double x2, double y2, double r2) {
+    const double dx = x2 - x1, dy = y2 - y1;
+    return pair_geometry_at(dx, dy, std::sqrt(dx * dx + dy * dy), r1, r2);
+}
+
+/// The same with d = hypot(dx, dy), which differs from the force loop's sqrt in the last bit: the
+/// rounding of the contact views and the energies. Every recorded specimen was made with it (genesis
+/// reads the views' overlaps), and with the views on sqrt the paper's 10,282-grain specimen came out
+/// another packing (ResultHash.PaperSpecimenGenesis).
+inline PairGeometry pair_geometry_hypot(double x1, double y1, double r1, double x2, double y2, double r2) {
+    const double dx = x2 - x1, dy = y2 - y1;
+    return pair_geometry_at(dx, dy, std::hypot(dx, dy), r1, r2);
 }
 
 /// A disk of radius r centred at (cx, cy) on a wall whose closest point to the centre is (qx, qy): the

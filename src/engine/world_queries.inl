@@ -51,9 +51,9 @@ EnergyBalance BasicWorld<Models>::energy() const {
         using M = typename std::remove_reference_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto [i, j] = t.pair[k];
-            // hypot, not pair_geometry: the summaries' energies (and so the recorded result hashes) are of
-            // this rounding; pair_geometry's sqrt moves them in the last bits
-            const double overlap = p_.radius[i] + p_.radius[j] - std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]);
+            // hypot, the outputs' rounding (pair_geometry_hypot): pair_geometry's sqrt moves the
+            // summaries' energies (and so the recorded result hashes) in the last bits
+            const double overlap = pair_geometry_hypot(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]).overlap;
             strain += M::strain_energy(t.state[k], overlap);
             friction += M::friction_energy(t.state[k]);
             fracture += fracture_energy_of<M>(t.state[k]);
@@ -154,7 +154,7 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
             const auto& s = t.state[k];
             const bool bond = shown == ContactsShown::loaded_and_bonds && M::persists(s);
             if (s.fn == 0.0 && s.fs == 0.0 && !bond) continue;
-            const PairGeometry g = pair_geometry(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]);
+            const PairGeometry g = pair_geometry_hypot(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]);
             ContactView v{i, j, false, model, g.nx, g.ny, g.overlap, s.fn, s.fs, p_.x[i] + g.arm1 * g.nx, p_.y[i] + g.arm1 * g.ny};
             detail::describe_bond<M>(s, v);
             f(v);

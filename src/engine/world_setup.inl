@@ -109,7 +109,9 @@ ContactGeometry BasicWorld<Models>::geometry(std::uint32_t i, std::uint32_t j, b
         g.radius1 = p_.radius[i];
         g.radius2 = p_.radius[j];
         g.mass_eff = 1.0 / (p_.inv_mass[i] + p_.inv_mass[j]);
-        g.gap = -pair_geometry(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]).overlap;
+        // hypot and this order of operations: the rounding every recorded bonded specimen was made with
+        // (install_bonds compares the gap with bond_gap_tolerance)
+        g.gap = std::hypot(p_.x[j] - p_.x[i], p_.y[j] - p_.y[i]) - p_.radius[i] - p_.radius[j];
     }
     return g;
 }

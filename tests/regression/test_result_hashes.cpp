@@ -25,6 +25,7 @@
 #include "run/run_scenario.hpp"
 #include "scratch_dir.hpp"
 #include "specimen/genesis.hpp"
+#include "specimen/specimen.hpp"
 
 namespace creepdem {
 namespace {
@@ -175,6 +176,25 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
                     "9f76cf353734b924");
+}
+
+TEST(ResultHash, PaperSpecimenGenesis) {
+    // The 10,282-grain specimen every paper example shares (their [specimen.genesis]), made at 1 and
+    // 2 threads and hashed over its saved CSV (the particles_fnv1a of its JSON). Every figure recorded
+    // for the paper examples was made on this packing; the tiny specimen above misses a change that
+    // moves a borderline contact of it (contact views on sqrt instead of hypot did, unnoticed, on
+    // 2026-12-18). ~8 s per run.
+    const Scenario sc = read_scenario(std::string(CREEPDEM_SOURCE_DIR) + "/examples/paper/creep_physical_time.toml");
+    ASSERT_TRUE(sc.specimen && sc.specimen->genesis);
+    const test::ScratchDir scratch("regression_genesis");
+    std::string hash[2];
+    for (int threads : {1, 2}) {
+        const Specimen sp = make_specimen(*sc.specimen->genesis, threads);
+        const auto csv = scratch / fmt::format("paper_t{}.csv", threads);
+        save_specimen(sp, csv);
+        hash[threads - 1] = hash_hex(fnv1a_64(read_text_file(csv)));
+    }
+    expect_recorded(hash[0], hash[1], "4dcb6dace6f28ec7");
 }
 
 }  // namespace
