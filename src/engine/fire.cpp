@@ -99,8 +99,6 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         side_stiffness[k] = side_wall_stiffness(k);
         world.walls()[platen->side_walls[k].wall].velocity = {0.0, 0.0};
     }
-    std::vector<double> vx0(n), vy0(n), w0(n);
-    std::vector<double> fx_net(n), fy_net(n), mz_net(n);  // each cycle's net forces, for the mixing loop
     const double r_min = n ? *std::min_element(p.radius.begin(), p.radius.end()) : 0.0;
     double correction = 0.0;
     const std::size_t blocks = (n + kSumBlock - 1) / kSumBlock;
@@ -160,11 +158,8 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             if (p.inv_mass[i] == 0.0) continue;
             const double ux = move.dx[i] / dt_cycle, uy = move.dy[i] / dt_cycle, uw = move.dtheta[i] / dt_cycle;
             p.vx[i] -= ux;
-            vx0[i] -= ux;
             p.vy[i] -= uy;
-            vy0[i] -= uy;
             p.omega[i] -= uw;
-            w0[i] -= uw;
             p.x[i] -= move.dx[i];
             p.y[i] -= move.dy[i];
             p.theta[i] -= move.dtheta[i];
@@ -186,9 +181,6 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         bool coarse_stop = false;
         world.set_fixed_timestep(dt);
         if (has_move) impose_before();
-        std::copy(p.vx.begin(), p.vx.end(), vx0.begin());
-        std::copy(p.vy.begin(), p.vy.end(), vy0.begin());
-        std::copy(p.omega.begin(), p.omega.end(), w0.begin());
         try {
             world.step();  // F(x): v += dt F/m, x += dt v (walls move with their velocity)
         } catch (const BlowUpError& e) {
@@ -218,20 +210,15 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             for (std::size_t k = 0; k < sides; ++k)
                 side_f[k] = world.walls()[platen->side_walls[k].wall].force.x + platen->side_walls[k].applied_force_x;
         }
-        // Net force and moment of each grain from its velocity change (no damping: dv = dt F/m).
-        const double inv_dt = 1.0 / dt;
+        // Net force and moment of each grain: those the World's cycle gathered (contacts + gravity;
+        // no damping in a solve, so they made the velocity change dv = dt F/m).
 #pragma omp parallel for num_threads(world.threads()) schedule(static) if (blocks > 1)
         for (std::size_t b = 0; b < blocks; ++b) {
             PowerSums ps;
             const std::size_t end = std::min(n, (b + 1) * kSumBlock);
             for (std::size_t i = b * kSumBlock; i < end; ++i) {
                 if (p.inv_mass[i] == 0.0) continue;
-                const double fx = (p.vx[i] - vx0[i]) * inv_dt / p.inv_mass[i];
-                const double fy = (p.vy[i] - vy0[i]) * inv_dt / p.inv_mass[i];
-                const double mz = (p.omega[i] - w0[i]) * inv_dt / p.inv_inertia[i];
-                fx_net[i] = fx;
-                fy_net[i] = fy;
-                mz_net[i] = mz;
+                const double fx = p.fx[i], fy = p.fy[i], mz = p.moment[i];
                 ps.power += fx * p.vx[i] + fy * p.vy[i] + mz * p.omega[i];
                 ps.v2 += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i];
                 ps.f2 += fx * fx + fy * fy;
@@ -302,7 +289,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
 #pragma omp parallel for num_threads(world.threads()) schedule(static) if (count > 4096) reduction(max : moved)
         for (std::ptrdiff_t i = 0; i < count; ++i) {
             if (p.inv_mass[i] == 0.0) continue;
-            const double fx = fx_net[i], fy = fy_net[i], mz = mz_net[i];  // those of the power sums
+            const double fx = p.fx[i], fy = p.fy[i], mz = p.moment[i];  // those of the power sums
             const double vx = keep * p.vx[i] + ct * fx, vy = keep * p.vy[i] + ct * fy, w = keep * p.omega[i] + cr * mz;
             const double dx = dt * vx - dt_step * p.vx[i], dy = dt * vy - dt_step * p.vy[i];
             p.x[i] += dx;

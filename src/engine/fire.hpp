@@ -23,7 +23,7 @@
 // "average ratio" with the moments added: bonded grains can balance their forces long before their
 // moments), and the platen's relative force error are both below the tolerance: scale-free, so the
 // same tolerance means the same thing for any stiffness or load. F and M are the net force and moment
-// of the cycle's force evaluation (from the velocity change dv = dt F/m of the undamped cycle).
+// of the cycle's force evaluation (ParticleStore::fx, fy, moment, stored by the World's cycle).
 // Results are bit-identical for any thread count: the World's cycle is, and the global sums are taken
 // over fixed blocks in a fixed order.
 

@@ -147,7 +147,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "b73718f18d1eb2dc");
+                    "817512f26430bc07");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -175,7 +175,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "9f76cf353734b924");
+                    "17be32886f0d897f");
 }
 
 TEST(ResultHash, PaperSpecimenGenesis) {
