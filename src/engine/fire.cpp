@@ -73,6 +73,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
         }
     }
     const double dt_min = s.dt_min_fraction * dt_max;
+    const double platen_tolerance = s.platen_tolerance >= 0.0 ? s.platen_tolerance : s.tolerance;
     double dt = dt_max, alpha = s.alpha_start, last_dt = dt_max;
     int positive = 0;
 
@@ -325,7 +326,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
             const double mean_unbalanced = t.free > 0.0 ? t.unbalanced / t.free : 0.0;
             r.ratio = mean_contact > 0.0 ? mean_unbalanced / mean_contact : (mean_unbalanced > 0.0 ? 1.0 : 0.0);
             r.platen_error = platen_error();
-            if (r.ratio <= s.tolerance && r.platen_error <= s.tolerance) {
+            if (r.ratio <= s.tolerance && r.platen_error <= platen_tolerance) {
                 r.converged = true;
                 break;
             }

@@ -46,6 +46,9 @@ struct FireSettings {
     double alpha_start = 0.1;            ///< initial mixing a
     double f_alpha = 0.99;               ///< a shrink factor
     double dt_min_fraction = 0.02;       ///< dt never falls below this x dt_max
+    /// The platen's (and side walls') relative force error at convergence; < 0: `tolerance`. +infinity
+    /// converges on the grains alone (the platen still follows its servo).
+    double platen_tolerance = -1.0;
     /// Fictitious masses (docs/theory/physical-time-creep.md §4: masses are fictitious in an
     /// equilibrium solve, so density scaling is legitimate there): every grain gets the mass and inertia
     /// that put its own critical timestep at the World's smallest one, m_i = k_i dt_c^2 (never more

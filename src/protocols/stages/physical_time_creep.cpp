@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -73,11 +74,22 @@ std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(std::uint64
                                                                      const std::optional<FirePlaten>& platen) {
     std::uint64_t used = 0;
     const std::size_t first = world_.cracks().size();
-    for (;;) {
-        const std::size_t before = world_.cracks().size();
-        // A cascade is the dynamic event between two committed states: its path (real masses) decides
-        // which bonds break, and friction follows it cycle by cycle; the dashpots stay locked.
-        const FireResult r = creep_step(world_, 0.0, fs_, platen, nullptr, TrialStep::Cascade);
+    // Each round has two solves, both with failure on and friction following the path:
+    // 1. the dynamic event, real masses (its path decides which bonds break), until the grains are at
+    //    rest: the platen's force error aside, which the specimen's slow axial mode removes only after
+    //    ~1.4x the cycles (traced: the grains' ratio at 1e-6 after ~3,600 cycles, the platen's after ~5,000);
+    // 2. with a force-controlled platen, its settling as in a creep step: fictitious masses and the
+    //    coarse axial correction once a load has measured the stiffness.
+    FireSettings dynamic = fs_;
+    if (platen) dynamic.platen_tolerance = std::numeric_limits<double>::infinity();
+    std::optional<FirePlaten> settle = platen;
+    if (settle && axial_stiffness_ > 0.0) {
+        settle->axial_stiffness = axial_stiffness_;
+        settle->base_wall = rock().bottom;
+        settle->coarse_interval = coarse_interval_;
+    }
+    auto solve = [&](const FireSettings& fs, const std::optional<FirePlaten>& pl) -> std::optional<Trouble> {
+        const FireResult r = creep_step(world_, 0.0, fs, pl, nullptr, TrialStep::Cascade);
         used += r.cycles;
         total_cycles_ += r.cycles;
         cascade_cycles += r.cycles;
@@ -94,6 +106,14 @@ std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(std::uint64
             return Trouble{CreepFailureKind::Cascade,
                            fmt::format("runaway cascade: {} bonds broke and the cascade went on past max_cascade_cycles = {}",
                                        broken, s_.max_cascade_cycles)};
+        return std::nullopt;
+    };
+    for (;;) {
+        const std::size_t before = world_.cracks().size();
+        if (auto trouble = solve(dynamic, platen)) return trouble;
+        if (world_.cracks().size() != before) continue;
+        if (!platen) return std::nullopt;
+        if (auto trouble = solve(fs_creep_, settle)) return trouble;
         if (world_.cracks().size() == before) return std::nullopt;
     }
 }
