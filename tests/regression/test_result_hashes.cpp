@@ -150,6 +150,17 @@ TEST(ResultHash, CreepInPhysicalTime) {
                     "817512f26430bc07");
 }
 
+TEST(ResultHash, CreepInPhysicalTimeToFailure) {
+    // 4 then 9 MPa for 2 h each in physical time: bonds located and broken on the 9 MPa load ramp, two
+    // creep events, their cascades under the force-controlled platen, and the runaway cascade of the
+    // creep failure (3.0 h). The hash above has no bond failure, so it missed a change of the cascades.
+    const std::string text = creep_head("creep_implicit_failure_hash", 1.0) +
+                             "[protocol]\nkind = \"creep\"\nstresses = [4e6, 9e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
+                             "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
+    expect_recorded(run_on_specimen(run_creep, text, "creep_implicit_failure", 1),
+                    run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "83df2f5abc22c8e2");
+}
+
 TEST(ResultHash, TriaxialAtAConfiningStress) {
     // Side walls under the servo at 2 MPa: consolidation, then loading to 0.6 % strain.
     const std::string text = test::rock_scenario_head("triaxial_hash", 30e6) +
