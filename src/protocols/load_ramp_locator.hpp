@@ -8,7 +8,9 @@
 // The location is bracketed: `above` is the smallest trial known to break a located bond, with the
 // ratios there. A failure ratio that grows faster than linearly in the load puts every secant short of
 // the break; after a short trial the next one is at least the bracket's midpoint, so the bracket halves
-// at least every second trial. Once the bracket is narrower than the tolerance the next trial goes to
+// at least every second trial. After a located break the bracket is kept (less the bonds that broke)
+// and the next trial aims just past the next bond's crossing on its secant, not at the full load.
+// Once the bracket is narrower than the tolerance the next trial goes to
 // its top: the solves are path-dependent (friction follows each solve), so a break met by a long trial
 // may never be met by the short ones that approach it, and halving alone would go on for ever (a ramp
 // of the creep-group study that ran for 45 minutes at 2.136 of 4 MPa).

@@ -81,6 +81,51 @@ TEST(LoadRampLocator, APathDependentBondDoesNotStopTheRamp) {
     EXPECT_LE(o.ramp.trials(), 200u);
 }
 
+TEST(LoadRampLocator, TheTrialThatBracketedABreakAimsTheNext) {
+    // Two bonds, linear in the load, strengths at 0.4 and 0.7 of the increment (the second unaffected
+    // by the first's break). The first trial, to the full load, crosses both; after the first is
+    // located and broken, the next trial goes just past the second's crossing on that trial's secant,
+    // not to the full load again: 1.0, 0.4, 0.7, 1.0 = 4 trials (5 when every break restarts at 1.0).
+    LoadRampLocator ramp;
+    const double strength[2] = {0.4, 0.7};
+    bool intact[2] = {true, true};
+    double committed[2] = {0.0, 0.0};
+    double broke_at[2] = {-1.0, -1.0};
+    auto ratios = [&](const double* r) {
+        std::vector<BondRatio> v;
+        for (int b = 0; b < 2; ++b)
+            if (intact[b]) v.push_back({0, static_cast<std::uint32_t>(b + 1), false, 1, static_cast<std::size_t>(b), r[b]});
+        return v;
+    };
+    while (!ramp.finished() && ramp.trials() < 20) {
+        const double f = ramp.trial();
+        const double r[2] = {f / strength[0], f / strength[1]};
+        const std::vector<BondRatio> before = ratios(committed), after = ratios(r);
+        switch (ramp.judge(before, after, false)) {
+            case LoadRampLocator::Verdict::Reached: committed[0] = r[0]; committed[1] = r[1]; break;
+            case LoadRampLocator::Verdict::Retry: break;
+            case LoadRampLocator::Verdict::Break:
+                for (int b = 0; b < 2; ++b) {
+                    if (intact[b] && r[b] >= 1.0 - 1e-12) {
+                        intact[b] = false;
+                        broke_at[b] = f;
+                    }
+                }
+                committed[0] = r[0];
+                committed[1] = r[1];
+                break;
+            case LoadRampLocator::Verdict::Cascade: ADD_FAILURE() << "no other model broke"; break;
+        }
+    }
+    EXPECT_TRUE(ramp.finished());
+    for (int b = 0; b < 2; ++b) {
+        EXPECT_GE(broke_at[b], strength[b] - 1e-12) << b;
+        EXPECT_LE(broke_at[b], strength[b] + ramp.tolerance()) << b;
+    }
+    EXPECT_EQ(ramp.breaks(), 2u);
+    EXPECT_EQ(ramp.trials(), 4u);
+}
+
 TEST(LoadRampLocator, AnElasticRampIsOneTrial) {
     const RampOutcome o = run_ramp([](double f, double) { return 0.5 * f; }, 10);
     EXPECT_TRUE(o.ramp.finished());
