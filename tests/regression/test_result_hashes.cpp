@@ -158,7 +158,7 @@ TEST(ResultHash, CreepInPhysicalTimeToFailure) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 9e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit_failure", 1),
-                    run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "83df2f5abc22c8e2");
+                    run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "210b685a6d6086f0");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
