@@ -229,20 +229,26 @@ StepEventVerdict judge_step_events(const BondEventEstimate& bonds, bool broke_in
     return {Kind::Accept};
 }
 
+std::vector<BondRatio> due_bonds(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, double h,
+                                 double t_event) {
+    std::vector<BondRatio> due;
+    for_each_bond_pair(before, after, [&](const BondRatio& a, double s0) {
+        if (a.ratio >= 1.0 || (std::isfinite(s0) && a.ratio > s0 && h > 0.0 && (1.0 - a.ratio) * h / (a.ratio - s0) <= t_event))
+            due.push_back(a);
+    });
+    return due;
+}
+
 std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, const std::vector<BondRatio>& after,
                             double h, double t_event) {
-    std::size_t broken = 0;
-    for_each_bond_pair(before, after, [&](const BondRatio& a, double s0) {
-        const bool due = a.ratio >= 1.0 ||
-                         (std::isfinite(s0) && a.ratio > s0 && h > 0.0 && (1.0 - a.ratio) * h / (a.ratio - s0) <= t_event);
-        if (!due) return;
+    const std::vector<BondRatio> due = due_bonds(before, after, h, t_event);
+    for (const BondRatio& a : due) {
         for_each_bond_table(world, [&](std::size_t model, auto& t) {
             if (model == a.model) ModelOf<decltype(t)>::force_break(t.state[a.index]);
         });
-        ++broken;
-    });
+    }
     world.log_pending_cracks();
-    return broken;
+    return due.size();
 }
 
 }  // namespace creepdem

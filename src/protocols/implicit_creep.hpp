@@ -110,8 +110,12 @@ struct StepEventVerdict {
 };
 StepEventVerdict judge_step_events(const BondEventEstimate& bonds, bool broke_in_solve, double h, double t_event);
 
-/// Breaks every bond of `after` (the World's state now) that has reached its strength or would within
-/// t_event at its rate over the step, and logs their cracks; returns how many.
+/// The bonds of `after` due at the end of a step of length h: reached their strength, or would within
+/// t_event at their rate over the step (sorted as `after`).
+std::vector<BondRatio> due_bonds(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, double h,
+                                 double t_event);
+
+/// Breaks every bond due (due_bonds) and logs their cracks; returns how many.
 std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, const std::vector<BondRatio>& after,
                             double h, double t_event);
 

@@ -1,8 +1,6 @@
 #include "protocols/load_ramp_locator.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <tuple>
 
 namespace creepdem {
@@ -17,28 +15,15 @@ namespace {
 
 auto bond_key(const BondRatio& b) { return std::tuple(b.model, b.with_wall, b.i, b.j); }
 
-// The entries of `bonds` whose bond is in `intact` (both sorted by key, as bond_ratios gives them).
-std::vector<BondRatio> only_intact(const std::vector<BondRatio>& bonds, const std::vector<BondRatio>& intact) {
+// The entries of `bonds` whose bond is (keep = true) or is not (false) in `keys`; both sorted by key,
+// as bond_ratios gives them.
+std::vector<BondRatio> filter_by_keys(const std::vector<BondRatio>& bonds, const std::vector<BondRatio>& keys, bool keep) {
     std::vector<BondRatio> out;
     std::size_t k = 0;
     for (const BondRatio& b : bonds) {
-        while (k < intact.size() && bond_key(intact[k]) < bond_key(b)) ++k;
-        if (k < intact.size() && bond_key(intact[k]) == bond_key(b)) out.push_back(b);
-    }
-    return out;
-}
-
-// The bonds of `after` due at a located break over a trial of length d (break_bonds_due's test).
-std::vector<BondRatio> due_bonds(const std::vector<BondRatio>& before, const std::vector<BondRatio>& after, double d,
-                                 double tolerance) {
-    std::vector<BondRatio> out;
-    std::size_t k = 0;
-    for (const BondRatio& a : after) {
-        while (k < before.size() && bond_key(before[k]) < bond_key(a)) ++k;
-        const double s0 = k < before.size() && bond_key(before[k]) == bond_key(a) ? before[k].ratio
-                                                                                   : std::numeric_limits<double>::quiet_NaN();
-        if (a.ratio >= 1.0 || (std::isfinite(s0) && a.ratio > s0 && d > 0.0 && (1.0 - a.ratio) * d / (a.ratio - s0) <= tolerance))
-            out.push_back(a);
+        while (k < keys.size() && bond_key(keys[k]) < bond_key(b)) ++k;
+        const bool found = k < keys.size() && bond_key(keys[k]) == bond_key(b);
+        if (found == keep) out.push_back(b);
     }
     return out;
 }
@@ -50,7 +35,7 @@ LoadRampLocator::Verdict LoadRampLocator::judge(const std::vector<BondRatio>& be
     ++trials_;
     // A bracket kept across a located break holds bonds that broke there or in its cascade: only the
     // intact ones bound the next break.
-    if (above_ <= 1.0) ratios_above_ = only_intact(ratios_above_, before);
+    if (above_ <= 1.0) ratios_above_ = filter_by_keys(ratios_above_, before, true);
     const double fraction = trial();
     const double d = fraction - done_;
     const BondEventEstimate e = estimate_bond_events(before, after, d);
@@ -94,13 +79,7 @@ LoadRampLocator::Verdict LoadRampLocator::judge(const std::vector<BondRatio>& be
         // next bond crosses, on its secant: aim the next trial just past it rather than at the stage
         // load, keeping the bracket (after the cascade the bond may cross a little earlier or later;
         // the bracket's rules take it from there).
-        const std::vector<BondRatio> now = due_bonds(before, after, d, tolerance_);
-        std::vector<BondRatio> rest;
-        std::size_t k = 0;
-        for (const BondRatio& b : ratios_above_) {
-            while (k < now.size() && bond_key(now[k]) < bond_key(b)) ++k;
-            if (!(k < now.size() && bond_key(now[k]) == bond_key(b))) rest.push_back(b);
-        }
+        std::vector<BondRatio> rest = filter_by_keys(ratios_above_, due_bonds(before, after, d, tolerance_), false);
         const BondEventEstimate next = estimate_bond_events(before, rest, above_ - start);
         if (start + next.first_crossing > fraction + tolerance_ && start + next.first_crossing < above_) {
             ratios_above_ = std::move(rest);

@@ -82,12 +82,8 @@ std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(std::uint64
     //    coarse axial correction once a load has measured the stiffness.
     FireSettings dynamic = fs_;
     if (platen) dynamic.platen_tolerance = std::numeric_limits<double>::infinity();
-    std::optional<FirePlaten> settle = platen;
-    if (settle && axial_stiffness_ > 0.0) {
-        settle->axial_stiffness = axial_stiffness_;
-        settle->base_wall = rock().bottom;
-        settle->coarse_interval = coarse_interval_;
-    }
+    std::optional<FirePlaten> settle;
+    if (platen) settle = with_coarse_correction(*platen);
     auto solve = [&](const FireSettings& fs, const std::optional<FirePlaten>& pl) -> std::optional<Trouble> {
         const FireResult r = creep_step(world_, 0.0, fs, pl, nullptr, TrialStep::Cascade);
         used += r.cycles;
@@ -116,6 +112,13 @@ std::optional<PhysicalTimeCreep::Trouble> PhysicalTimeCreep::cascade(std::uint64
         if (auto trouble = solve(fs_creep_, settle)) return trouble;
         if (world_.cracks().size() == before) return std::nullopt;
     }
+}
+
+FirePlaten PhysicalTimeCreep::with_coarse_correction(FirePlaten pl) const {
+    pl.axial_stiffness = axial_stiffness_;  // 0 before a load has measured it: no correction (fire.hpp)
+    pl.base_wall = rock().bottom;
+    pl.coarse_interval = coarse_interval_;
+    return pl;
 }
 
 FirePlaten PhysicalTimeCreep::platen_at(const PhysicalTimeHoldResult& st, double fraction) const {
@@ -153,10 +156,7 @@ void PhysicalTimeCreep::ramp_load(CreepLoop& loop) {
         }
         const double fraction = ramp.trial();
         const double d = ramp.increment();
-        FirePlaten pl = platen_at(st, fraction);  // the coarse correction with the last stage's stiffness
-        pl.axial_stiffness = axial_stiffness_;
-        pl.base_wall = rock().bottom;
-        pl.coarse_interval = coarse_interval_;
+        const FirePlaten pl = with_coarse_correction(platen_at(st, fraction));  // with the last stage's stiffness
         const World backup = world_;
         const std::vector<BondRatio> before = bond_ratios(world_);
         const std::size_t cracks_before = world_.cracks().size();
@@ -384,10 +384,7 @@ void PhysicalTimeCreep::finish_load(CreepLoop& loop) {
     // once per elastic transit time.
     if (held.axial_strain > 0.0 && held.axial_stress > 0.0)
         axial_stiffness_ = held.axial_stress * rock().area / (held.axial_strain * rock().h0);
-    loop.platen = st.platen;
-    loop.platen.axial_stiffness = axial_stiffness_;
-    loop.platen.base_wall = rock().bottom;
-    loop.platen.coarse_interval = coarse_interval_;
+    loop.platen = with_coarse_correction(st.platen);
     loop.h = h_min_;
 }
 

@@ -138,6 +138,8 @@ private:
     // force-controlled, or (nullopt) every wall held where it is.
     std::optional<Trouble> cascade(std::uint64_t& cascade_cycles, const std::optional<FirePlaten>& platen);
     FirePlaten platen_at(const PhysicalTimeHoldResult& st, double fraction) const;
+    // `pl` with the coarse axial correction (fire.hpp): the stiffness the last load measured.
+    FirePlaten with_coarse_correction(FirePlaten pl) const;
     // What the load ramp and the creep steps carry from one step to the next (a checkpoint saves it).
     struct CreepLoop {
         PhysicalTimeHoldResult st;
