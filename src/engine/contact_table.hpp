@@ -3,7 +3,9 @@
 // model's force loop runs over its own rows with one type and no branching. Ball-ball and ball-wall
 // contacts of the same model live in two separate tables (the kinematics differ).
 
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -26,6 +28,19 @@ struct ContactTable {
     }
 };
 
+/// How many contacts ahead a force loop prefetches the contact state it will update (a parallel bond's
+/// is four cache lines, and the hardware prefetcher alone left the loop waiting on them: -7 % per
+/// step at 3, 6 or 12 ahead, bench/README.md). Any distance from 3 to 12 measured the same.
+inline constexpr std::ptrdiff_t kStatePrefetchDistance = 8;
+
+/// Asks for every cache line of base[index], to be written. A hint that never faults, also past the
+/// end of a table; the address is formed as an integer, since a pointer past the end is undefined.
+template <class T>
+inline void prefetch_lines(const T* base, std::ptrdiff_t index) {
+    const std::uintptr_t at = reinterpret_cast<std::uintptr_t>(base) + static_cast<std::uintptr_t>(index) * sizeof(T);
+    for (std::size_t b = 0; b < sizeof(T); b += 64) __builtin_prefetch(reinterpret_cast<const void*>(at + b), 1);
+}
+
 /// Calls f(std::integral_constant<I>, table) for every table of a tuple of tables, in order (the fold the
 /// World, FIRE and the solvers run over the model list).
 template <class Tuple, class F>
@@ -38,8 +53,26 @@ void for_each_table(Tuple& tables, F&& f) {
 /// Global-frame result of one contact this step: force on body 2 and moments on both bodies.
 /// Written by exactly one contact, read by the per-particle gather (no atomics, any thread count).
 struct ForceSlot {
-    double fx, fy;  ///< force on body 2 [N]; body 1 gets the opposite
-    double m1, m2;  ///< moments on body 1 and body 2 [N m]
+    double fx, fy;     ///< force on body 2 [N]; body 1 gets the opposite
+    double moment[2];  ///< moments on body 1 and body 2 [N m] (indexed by the gather's body bit)
 };
+static_assert(offsetof(ForceSlot, fx) == 0 && offsetof(ForceSlot, fy) == sizeof(double));
+
+/// (fx, fy) in one register (a GCC/Clang vector extension, SSE2 on x86-64): the law of motion adds a
+/// slot's force as a pair. Element-wise IEEE additions, so the bits of two scalar sums.
+using ForcePair = double __attribute__((vector_size(16)));
+
+/// A slot's force on body 2, (fx, fy), or on body 1, (-fx, -fy): the sign bits flipped, which is exact,
+/// selected by the body bit without a branch.
+inline ForcePair flip_unless_body2(const ForceSlot& s, std::uint32_t body2) {
+    using Bits = std::uint64_t __attribute__((vector_size(16)));
+    static constexpr Bits kFlip[2] = {{1ull << 63, 1ull << 63}, {0, 0}};
+    Bits bits;
+    std::memcpy(&bits, &s, sizeof bits);  // fx and fy, the slot's first 16 bytes
+    bits ^= kFlip[body2];
+    ForcePair f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+}
 
 }  // namespace creepdem

@@ -99,7 +99,7 @@ void BasicWorld<Models>::build_slots() {
     for_each_table(ball_tables_, [&](auto, auto& t) { table_offset_.push_back(total); total += t.size(); });
     wall_slot_begin_ = total;
     for_each_table(wall_tables_, [&](auto, auto& t) { table_offset_.push_back(total); total += t.size(); });
-    slots_.assign(total, ForceSlot{0, 0, 0, 0});
+    slots_.assign(total, ForceSlot{0, 0, {0, 0}});
 
     const std::size_t n = p_.size();
     gather_start_.assign(n + 1, 0);

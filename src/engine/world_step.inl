@@ -143,8 +143,12 @@ void BasicWorld<Models>::compute_forces() {
         auto* states = t.state.data();
         const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(t.size());
         [[maybe_unused]] int broke = 0;  // any bond broken in this table (crack hook, crack.hpp)
-#pragma omp parallel for num_threads(threads_) schedule(static) if (count > kMinParallelItems) reduction(| : broke)
+        // Each thread its own copy of the pointers and settings (firstprivate): shared, they are read
+        // through the closure on every contact, since a model's byte-sized stores (flags) may alias them.
+#pragma omp parallel for num_threads(threads_) schedule(static) if (count > kMinParallelItems) reduction(| : broke) \
+    firstprivate(px, py, pvx, pvy, pw, pr, pairs, states, out, dt, may_break, trial)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
+            prefetch_lines(states, k + kStatePrefetchDistance);
             const std::uint32_t i = pairs[k].i, j = pairs[k].j;
             const PairGeometry g = pair_geometry(px[i], py[i], pr[i], px[j], py[j], pr[j]);
             const double nx = g.nx, ny = g.ny;  // t = (-ny, nx)
@@ -164,7 +168,7 @@ void BasicWorld<Models>::compute_forces() {
             const ContactForce f = M::update(states[k], kin, dt);
             if constexpr (ReportsCracks<M>) broke |= M::crack_pending(states[k]) ? 1 : 0;
             // Force on j = fn n + fs t; moments from the arms: M_i = -a_i fs, M_j = -a_j fs.
-            out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, -ai * f.fs - f.moment, -aj * f.fs + f.moment};
+            out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, {-ai * f.fs - f.moment, -aj * f.fs + f.moment}};
         }
         if constexpr (ReportsCracks<M>) {
             if (broke) log_cracks(t);
@@ -195,7 +199,7 @@ void BasicWorld<Models>::compute_forces() {
             kin.bonds_may_break = may_break;
             kin.trial = trial;
             const ContactForce f = M::update(t.state[k], kin, dt);
-            out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, 0.0, -aj * f.fs + f.moment};
+            out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, {0.0, -aj * f.fs + f.moment}};
         }
     });
 }
@@ -210,6 +214,7 @@ void BasicWorld<Models>::integrate() {
     const double dt = dt_;
     const double alpha = settings_.local_damping;
     const double gx = settings_.gravity.x, gy = settings_.gravity.y;
+    const bool gravity = gx != 0.0 || gy != 0.0;
     const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p_.size());
     const ForceSlot* slots = slots_.data();
     const std::uint32_t* start = gather_start_.data();
@@ -236,18 +241,21 @@ void BasicWorld<Models>::integrate() {
 #pragma omp parallel for num_threads(threads_) schedule(static) if (n > kMinParallelItems) reduction(max : max_d2) reduction(| : bad)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const bool fixed = im[i] == 0.0;
-        const double m = fixed ? 0.0 : 1.0 / im[i];
-        double fx = m * gx, fy = m * gy, mz = 0.0;  // a fixed particle: its contacts only
+        // Gravity m g; without gravity 0 (the bits of m * 0), and no division per grain and step.
+        const double m = fixed || !gravity ? 0.0 : 1.0 / im[i];
+        // Body 2 adds the slot force, body 1 subtracts it: the pair (fx, fy) with its sign bits flipped,
+        // so f + (-s.f) has the bits of f - s.f. Two lanes at a time and without a branch on purpose:
+        // the body bit follows no pattern the predictor learns, and a multiplication by +/-1 the
+        // compiler turns back into one (it cost half the law of motion's branch misses).
+        ForcePair f = {m * gx, m * gy};  // a fixed particle: its contacts only
+        double mz = 0.0;
         for (std::uint32_t e = start[i]; e < start[i + 1]; ++e) {
-            // Branch-free: body 2 adds the slot force, body 1 subtracts it (x (+/-1) is exact, so the
-            // bits are those of fx +/- s.fx); the moment is m1 or m2 by index.
             const std::uint32_t body2 = entry[e] & 1u;
             const ForceSlot& s = slots[entry[e] >> 1];
-            const double sgn = body2 ? 1.0 : -1.0;
-            fx += sgn * s.fx;
-            fy += sgn * s.fy;
-            mz += body2 ? s.m2 : s.m1;
+            f += flip_unless_body2(s, body2);
+            mz += s.moment[body2];
         }
+        const double fx = f[0], fy = f[1];
         fx_out[i] = fx;
         fy_out[i] = fy;
         mz_out[i] = mz;
