@@ -16,6 +16,8 @@ import subprocess
 import sys
 import tomllib
 
+import lab_rate_seeds  # scripts/lab_rate_seeds.py, beside this file
+
 OUT = pathlib.Path(sys.argv[1])
 REPORT = pathlib.Path(sys.argv[2])
 WALL = float(sys.argv[3]) if len(sys.argv) > 3 else float("nan")
@@ -136,27 +138,6 @@ def rate_study():
             for rate, r in done.items():
                 runs[rate][t] = r
     return runs if runs["lab"] else None
-
-def seed_spread(rates):
-    """The intact lab-rate test per seed: {seed: (fast results, lab results or None)}, with the study's own
-    seed-7 runs, from the sweeps lab_rate_seeds_fast/ and lab_rate_seeds_lab/; {} when the fast one is absent."""
-    fast_csv = OUT / "lab_rate_seeds_fast" / "sweep.csv"
-    if not rates or not fast_csv.exists():
-        return {}
-    seeds = {7: (rates["fast"]["ucs_intact"], rates["lab"]["ucs_intact"])}
-    lab_rows = {}
-    lab_csv = OUT / "lab_rate_seeds_lab" / "sweep.csv"
-    if lab_csv.exists():
-        lab_rows = {r["seed"]: r for r in csv.DictReader(open(lab_csv)) if r["status"] == "completed"}
-    for row in csv.DictReader(open(fast_csv)):
-        if row["status"] != "completed":
-            continue
-        fast = summary(OUT / "lab_rate_seeds_fast" / f"point_{int(row['point']):04d}")
-        lab = lab_rows.get(row["seed"])
-        lab = summary(OUT / "lab_rate_seeds_lab" / f"point_{int(lab['point']):04d}") if lab else None
-        seeds[int(row["seed"])] = (fast, lab)
-    return seeds
-
 
 def tension_share(r):
     return r["cracks_tension"] / max(1, r["cracks_tension"] + r["cracks_shear"])
@@ -604,38 +585,25 @@ if RATES:
     out("At the lab rate the strength changes by " + ", ".join(f"{TEST_LABEL[t]} {100 * d:+.1f} %" for t, d in zip(RATE_TESTS, du))
         + " and E50 by " + ", ".join(f"{100 * d:+.1f} %" for d in de) + " against 0.5 /s explicit (seed 7).")
     out("")
-    seeds = seed_spread("ucs_intact" in RATES["lab"] and RATES)
-    if seeds:
-        out("The intact test on other specimens (`examples/sweeps/lab_rate_seeds_fast.toml`, `lab_rate_seeds_lab.toml`;")
-        out("each seed is another genesis of the same 50 mm × 100 mm specimen):")
+    spread_shown = False
+    for t in RATE_TESTS:
+        seeds = lab_rate_seeds.seed_spread(OUT, t, (RATES["fast"][t], RATES["lab"][t]))
+        if not seeds:
+            continue
+        spread_shown = True
+        stem = lab_rate_seeds.SEED_SWEEPS[t]
+        out(f"The {TEST_LABEL[t]} test on other specimens (`examples/sweeps/{stem}_fast.toml`, `{stem}_lab.toml`;")
+        out("each seed is another genesis of the same 50 mm × 100 mm specimen; seed 7 is the study's run above):")
         out("")
-        out("| seed | UCS at 0.5 /s [MPa] | UCS at 0.04 mm/min [MPa] | change | E50 at 0.5 /s [GPa] | E50 at 0.04 mm/min [GPa] | stop at the lab rate |")
-        out("|---|---|---|---|---|---|---|")
-        for seed, (fast, lab) in sorted(seeds.items()):
-            change = f"{100 * (lab['ucs_Pa'] / fast['ucs_Pa'] - 1):+.1f} %" if lab else "–"
-            lab_ucs = f"{lab['ucs_Pa'] / 1e6:.2f}" if lab else "not run"
-            lab_e = f"{lab['young_modulus_Pa'] / 1e9:.3f}" if lab else "–"
-            out(f"| {seed} | {fast['ucs_Pa'] / 1e6:.2f} | {lab_ucs} | {change} | {fast['young_modulus_Pa'] / 1e9:.3f} | "
-                f"{lab_e} | {lab['stop_reason'] if lab else '–'} |")
+        for line in lab_rate_seeds.seed_table(seeds, with_cracks=t != "ucs_intact"):
+            out(line)
         out("")
-        both = [(f, l) for f, l in seeds.values() if l]
-        fast_ucs = [f["ucs_Pa"] / 1e6 for f, _ in seeds.values()]
-        changes = [100 * (l["ucs_Pa"] / f["ucs_Pa"] - 1) for f, l in both]
-        text = (f"Over the {len(fast_ucs)} specimens the strength at 0.5 /s is {mean_sd(fast_ucs)} MPa")
-        if len(changes) >= 2:
-            m, sd = statistics.mean(changes), statistics.stdev(changes)
-            verdict = ("the rate effect is larger than its spread over specimens" if abs(m) > 2 * sd / math.sqrt(len(changes))
-                       else "the change is within its spread over specimens: not a rate effect at this sample size")
-            weaker = sum(1 for c in changes if c < 0)
-            text += (f"; the lab rate changes it by {m:+.1f} ± {sd:.1f} % (mean ± sd of {len(changes)} specimens, weaker in "
-                     f"{weaker} of them): {verdict} (mean beyond two standard errors).")
-        else:
-            text += "; the lab-rate runs of the other seeds are not finished yet."
-        out(text)
-    else:
-        out("The spread over specimens is not measured yet (`examples/sweeps/lab_rate_seeds_*.toml`), so a difference")
+        out(lab_rate_seeds.spread_sentence(seeds))
+        out("")
+    if not spread_shown:
+        out("The spread over specimens is not measured yet (`examples/sweeps/lab_rate_*seeds_*.toml`), so a difference")
         out("of a few % is not yet a rate effect.")
-    out("")
+        out("")
     out("E50 moves little because the test lasts less than one Kelvin time of Table 7")
     out("(2,160 s) and the creep contacts are a minority; with shorter viscous times the rate matters more (the tests")
     out("of [uniaxial-physical-time.md](uniaxial-physical-time.md): viscosities / 10 give a 10 % weaker tiny specimen).")

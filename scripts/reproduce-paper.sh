@@ -17,10 +17,14 @@
 #                             physical time (scripts/lab-rate-study.sh)
 #     lab_rate_seeds_fast/, lab_rate_seeds_lab/
 #                             the intact one on three more specimens at both rates (examples/sweeps/lab_rate_seeds_*.toml)
+#     lab_rate_flaw{15,45,80}_seeds_fast/, ..._lab/
+#                             the flawed ones on the same three specimens (examples/sweeps/lab_rate_flaw*_seeds_*.toml)
 # Environment: CREEPDEM (the binary; default build/release/creepdem).
 # Cost on this 2-core machine (2026-12-17): the 12 uniaxial runs ~35 min; the 35 small creep runs ~20 min
 # for the 25 with E3 = 1.45 GPa, and 5-30 min each on one core for the 10 with E3 split (the slowest
-# part); the paper-size creep runs ~12 min; the lab-rate study ~1.5 h and its seed sweeps ~1 h on 2 cores.
+# part); the paper-size creep runs ~12 min; the lab-rate study ~1.5 h and its seed sweeps ~1 h on 2 cores
+# for the intact specimen, ~1-1.5 h more per flaw angle (2026-12-18: 4-13 min per fast point, 10-31 min
+# per lab point on one core).
 # Finished runs are kept: a second call rewrites the report in
 # seconds, an interrupted one (Ctrl-C) resumes where it stopped, and the report shows what has run.
 set -euo pipefail
@@ -65,4 +69,11 @@ scripts/lab-rate-study.sh "$out/lab_rate_study"
 # The spread of the intact test's rate effect over three more specimens.
 "$bin" sweep examples/sweeps/lab_rate_seeds_fast.toml --out "$out/lab_rate_seeds_fast" --jobs 2 --quiet
 "$bin" sweep examples/sweeps/lab_rate_seeds_lab.toml --out "$out/lab_rate_seeds_lab" --jobs 2 --quiet
+# ... and of each flawed test's.
+for flaw in 15 45 80; do
+  for rate in fast lab; do
+    "$bin" sweep "examples/sweeps/lab_rate_flaw${flaw}_seeds_$rate.toml" --out "$out/lab_rate_flaw${flaw}_seeds_$rate" \
+      --jobs 2 --quiet
+  done
+done
 python3 scripts/paper_report.py "$out" docs/paper-reproduction.md "$(( $(date +%s) - start ))"
