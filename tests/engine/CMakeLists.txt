@@ -2,6 +2,7 @@ creepdem_add_tests(creepdem_tests_engine unit
   test_broad_phase.cpp
   test_burgers.cpp
   test_burgers_exponential.cpp
+  test_burgers_solve_friction.cpp
   test_crack.cpp
   test_linear_model.cpp
   test_parallel_bond.cpp

@@ -147,7 +147,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "817512f26430bc07");
+                    "75f4022c3582b693");
 }
 
 TEST(ResultHash, CreepInPhysicalTimeToFailure) {
@@ -158,7 +158,7 @@ TEST(ResultHash, CreepInPhysicalTimeToFailure) {
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 9e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "creep_implicit_failure", 1),
-                    run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "210b685a6d6086f0");
+                    run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "c7f2ca49b4810efe");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -186,7 +186,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
     expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "17be32886f0d897f");
+                    "2847123966b4883a");
 }
 
 TEST(ResultHash, PaperSpecimenGenesis) {

@@ -384,7 +384,20 @@ inline ContactForce BurgersModel::creep_step_update(State& s, const ContactKinem
     if (f > limit || f < -limit) {
         f = f > 0.0 ? limit : -limit;
         du_s = (f - st.shear_start.force) / st.shear_gain_f;
-        st.slip = st.dus - du_s;
+        if (k.trial == TrialStep::Cascade) {
+            // A load change or cascade: friction follows the solve's path (contact_kinematics.hpp).
+            // The slip leaves the total increment for good, so a reversal starts elastic from the
+            // capped force; its work is booked now. A cap from the committed state instead makes the
+            // shear force a function of the displacements with dfs/dun != dfn/dus: not conservative,
+            // and FIRE circulated a grain held only by sliding Burgers contacts without end
+            // (docs/creep-physical-time.md, "Friction in the solves").
+            const double slipped = st.dus - du_s;
+            const double work = 0.5 * (s.shear.force + f) * slipped;
+            s.slip_energy += work < 0.0 ? -work : work;
+            st.dus = du_s;
+        } else {
+            st.slip = st.dus - du_s;
+        }
     }
     s.shear = advance(st.shear_start, st.shear_gain_f, st.shear_gain_k, s.shear_constants.maxwell_stiffness, du_s);
     s.shear.force = f;
