@@ -161,6 +161,17 @@ TEST(ResultHash, CreepInPhysicalTimeToFailure) {
                     run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "c7f2ca49b4810efe");
 }
 
+TEST(ResultHash, UniaxialInPhysicalTime) {
+    // The uniaxial test in physical time: displacement increments (friction following each solve's
+    // path), creep steps of the relaxing Burgers contacts, bond failures located in strain, to 90 % of
+    // the peak after it (viscosities / 10, a test of ~1,000 s; tests/protocols/test_uniaxial_physical_time.cpp).
+    const std::string text = creep_head("uniaxial_implicit_hash", 10.0) +
+                             "[protocol]\nkind = \"uniaxial\"\nstop_fraction = 0.9\nstrain_rate = 1e-5\nsolver = \"implicit\"\n"
+                             "strain_increment = 1e-4\n[output]\nvtk = false\n";
+    expect_recorded(run_on_specimen(run_uniaxial, text, "uniaxial_implicit", 1),
+                    run_on_specimen(run_uniaxial, text, "uniaxial_implicit", 2), "001414582c8cce0f");
+}
+
 TEST(ResultHash, TriaxialAtAConfiningStress) {
     // Side walls under the servo at 2 MPa: consolidation, then loading to 0.6 % strain.
     const std::string text = test::rock_scenario_head("triaxial_hash", 30e6) +
