@@ -62,6 +62,12 @@ void expect_recorded(const std::string& t1, const std::string& t2, const char* r
                             << "): if on purpose, record it here and say so in the commit";
 }
 
+/// A specimen protocol run at 1 and at 2 threads, both hashes compared with the recorded one.
+void expect_recorded_on_specimen(ProtocolRun protocol, const std::string& text, const std::string& tag,
+                                 const char* recorded) {
+    expect_recorded(run_on_specimen(protocol, text, tag, 1), run_on_specimen(protocol, text, tag, 2), recorded);
+}
+
 // Creep contacts as in the creep examples (group radius 0.48 mm on the tiny specimen: ~70 contacts).
 std::string creep_head(const std::string& name, double viscosity_divisor) {
     return test::rock_scenario_head(name, 11e6, "creep_group_radius = 0.48e-3\n") +
@@ -128,8 +134,7 @@ TEST(ResultHash, UniaxialWithAClosedFlaw) {
                              "[output]\nhistory_every = 100\nvtk = false\n" +
                              fmt::format("[[flaws]]\ncentre = [{}, {}]\nlength = 0.004\nangle_deg = 45\n",
                                          0.5 * (sp.x_min + sp.x_max), 0.5 * (sp.y_min + sp.y_max));
-    expect_recorded(run_on_specimen(run_uniaxial, text, "uniaxial", 1), run_on_specimen(run_uniaxial, text, "uniaxial", 2),
-                    "fb9bbd15b4812b16");
+    expect_recorded_on_specimen(run_uniaxial, text, "uniaxial", "fb9bbd15b4812b16");
 }
 
 TEST(ResultHash, CreepExplicit) {
@@ -137,8 +142,7 @@ TEST(ResultHash, CreepExplicit) {
     const std::string text = creep_head("creep_explicit_hash", 1e7) +
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 8e6]\nduration = 21600.0\n"
                              "time_scale = 1e7\n[output]\nhistory_every = 500\nvtk = false\n";
-    expect_recorded(run_on_specimen(run_creep, text, "creep_explicit", 1), run_on_specimen(run_creep, text, "creep_explicit", 2),
-                    "9d38b0ee330ed27c");
+    expect_recorded_on_specimen(run_creep, text, "creep_explicit", "9d38b0ee330ed27c");
 }
 
 TEST(ResultHash, CreepInPhysicalTime) {
@@ -146,8 +150,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
     const std::string text = creep_head("creep_implicit_hash", 1.0) +
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
-    expect_recorded(run_on_specimen(run_creep, text, "creep_implicit", 1), run_on_specimen(run_creep, text, "creep_implicit", 2),
-                    "75f4022c3582b693");
+    expect_recorded_on_specimen(run_creep, text, "creep_implicit", "75f4022c3582b693");
 }
 
 TEST(ResultHash, CreepInPhysicalTimeToFailure) {
@@ -157,8 +160,7 @@ TEST(ResultHash, CreepInPhysicalTimeToFailure) {
     const std::string text = creep_head("creep_implicit_failure_hash", 1.0) +
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 9e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
-    expect_recorded(run_on_specimen(run_creep, text, "creep_implicit_failure", 1),
-                    run_on_specimen(run_creep, text, "creep_implicit_failure", 2), "c7f2ca49b4810efe");
+    expect_recorded_on_specimen(run_creep, text, "creep_implicit_failure", "c7f2ca49b4810efe");
 }
 
 TEST(ResultHash, UniaxialInPhysicalTime) {
@@ -168,8 +170,7 @@ TEST(ResultHash, UniaxialInPhysicalTime) {
     const std::string text = creep_head("uniaxial_implicit_hash", 10.0) +
                              "[protocol]\nkind = \"uniaxial\"\nstop_fraction = 0.9\nstrain_rate = 1e-5\nsolver = \"implicit\"\n"
                              "strain_increment = 1e-4\n[output]\nvtk = false\n";
-    expect_recorded(run_on_specimen(run_uniaxial, text, "uniaxial_implicit", 1),
-                    run_on_specimen(run_uniaxial, text, "uniaxial_implicit", 2), "001414582c8cce0f");
+    expect_recorded_on_specimen(run_uniaxial, text, "uniaxial_implicit", "001414582c8cce0f");
 }
 
 TEST(ResultHash, TriaxialAtAConfiningStress) {
@@ -177,8 +178,7 @@ TEST(ResultHash, TriaxialAtAConfiningStress) {
     const std::string text = test::rock_scenario_head("triaxial_hash", 30e6) +
                              "[protocol]\nkind = \"uniaxial\"\nstrain_rate = 2.0\nmax_strain = 0.006\nconfining_stress = 2e6\n"
                              "[output]\nhistory_every = 100\nvtk = false\n";
-    expect_recorded(run_on_specimen(run_uniaxial, text, "triaxial", 1), run_on_specimen(run_uniaxial, text, "triaxial", 2),
-                    "3c7291f74b3c7a9f");
+    expect_recorded_on_specimen(run_uniaxial, text, "triaxial", "3c7291f74b3c7a9f");
 }
 
 TEST(ResultHash, Brazilian) {
@@ -186,8 +186,7 @@ TEST(ResultHash, Brazilian) {
     std::string text = test::rock_scenario_head("brazilian_hash", 30e6) +
                        "[protocol]\nkind = \"brazilian\"\nstrain_rate = 2.0\n[output]\nhistory_every = 100\nvtk = false\n";
     text.replace(text.find("friction = 0.0"), 14, "friction = 0.5");  // the platens' (ball_wall) friction
-    expect_recorded(run_on_specimen(run_brazilian, text, "brazilian", 1), run_on_specimen(run_brazilian, text, "brazilian", 2),
-                    "833101ea70768adc");
+    expect_recorded_on_specimen(run_brazilian, text, "brazilian", "833101ea70768adc");
 }
 
 TEST(ResultHash, ConfinedCreepInPhysicalTime) {
@@ -196,8 +195,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
     const std::string text = creep_head("confined_creep_hash", 1.0) +
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
-    expect_recorded(run_on_specimen(run_creep, text, "confined_creep", 1), run_on_specimen(run_creep, text, "confined_creep", 2),
-                    "2847123966b4883a");
+    expect_recorded_on_specimen(run_creep, text, "confined_creep", "2847123966b4883a");
 }
 
 TEST(ResultHash, PaperSpecimenGenesis) {
