@@ -175,7 +175,14 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
     // (axial) mode of the specimen relaxes, several transit times per e-fold. Every coarse_interval
     // cycles the error err is instead removed at once from that mode: a uniform axial strain
     // increment, platen move err/K_axial and every grain moved in proportion to its height above the base.
+    // It is also made at once when a check finds the grains settled (ratio within the tolerance) with
+    // the platen's error still above its own: what is left is then the axial mode, which the servo
+    // alone removes no faster than before. Traced on the small specimen's creep steps: the grains
+    // settled within ~50 cycles while the platen's error stood at 2-3e-6 until the periodic correction
+    // at ~150 (the paper's specimen: ~350); corrected when settled, the steps took ~30 % fewer cycles.
     const bool coarse = platen && platen->axial_stiffness > 0.0 && platen->coarse_interval > 0;
+    bool settled_with_platen_error = false;
+    std::uint64_t last_coarse = 0;
 
     FireResult r;
     while (r.cycles < s.max_cycles) {
@@ -273,7 +280,9 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
                 world.walls()[platen->side_walls[k].wall].velocity = {v, 0.0};
             }
         }
-        if (coarse && r.cycles % platen->coarse_interval == 0) {
+        if (coarse && (r.cycles - last_coarse >= platen->coarse_interval || settled_with_platen_error)) {
+            settled_with_platen_error = false;
+            last_coarse = r.cycles;
             const double base = world.walls()[platen->base_wall].p0.y;
             const double height = world.walls()[platen->wall].p0.y - base;
             const double lift = platen->coarse_gain * wall_f / platen->axial_stiffness;  // err > 0: pushed too hard, lift
@@ -330,6 +339,7 @@ FireResult fire_relax(World& world, const FireSettings& s, std::optional<FirePla
                 r.converged = true;
                 break;
             }
+            settled_with_platen_error = coarse && platen->coarse_when_settled && r.ratio <= s.tolerance;  // corrected next cycle
             if (platen && world.walls()[platen->wall].p0.y < platen->collapse_y) {
                 r.collapsed = true;
                 break;

@@ -83,12 +83,16 @@ struct FirePlaten {
     std::uint32_t wall = 0;
     double applied_force_y = 0.0;  ///< [N], e.g. -sigma A for a top platen pressing down
     /// Coarse axial correction (fire.cpp), off when axial_stiffness = 0: the specimen's axial
-    /// stiffness E A / H [N/m] between this platen and the base wall, applied every coarse_interval
-    /// cycles with this gain.
+    /// stiffness E A / H [N/m] between this platen and the base wall, applied coarse_interval cycles
+    /// after the last correction, or as soon as the grains have settled with the platen's error left,
+    /// with this gain.
     double axial_stiffness = 0.0;
     std::uint32_t base_wall = 0;
     std::uint64_t coarse_interval = 0;
     double coarse_gain = 1.0;
+    /// Also correct as soon as a check finds the grains settled with the platen's error above its
+    /// tolerance (fire.cpp). Always on in the solvers (so not in checkpoints); off only to compare.
+    bool coarse_when_settled = true;
     /// The solve stops (FireResult::collapsed) once the platen has moved below this height [m]: a
     /// specimen that collapses has no equilibrium to find.
     double collapse_y = -std::numeric_limits<double>::infinity();

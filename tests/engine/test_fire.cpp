@@ -201,6 +201,58 @@ TEST(Fire, PredictorCoarseCorrectionAndDensityScalingReachTheSameEquilibrium) {
     EXPECT_LT(b.cycles, a.cycles);  // what it is for (1,860 vs 2,660 here; 3-7x on creep specimens)
 }
 
+TEST(Fire, ACoarseCorrectionWhenTheGrainsSettleReachesTheSameEquilibriumSooner) {
+    // A creep step's solve in miniature: a tall lattice (80 rows) in equilibrium under a platen force
+    // takes 1 % more. Its slow axial mode keeps the platen's force error above the tolerance after the
+    // grains have settled. Corrected at once then, rather than at the periodic correction only, the
+    // solve must find the same (unique) equilibrium, in fewer cycles.
+    constexpr int kRows = 80;
+    const double stress = 5e6;
+    Specimen loaded;
+    build(loaded, 6, kRows, 11);
+    const double force = stress * loaded.width;
+    const double y0 = platen_y(loaded);
+    FireSettings fs;
+    fs.tolerance = 1e-6;  // the creep solver's default
+    fs.density_scaling = true;
+    FireSettings tight = fs;
+    tight.tolerance = 1e-9;
+    ASSERT_TRUE(fire_relax(loaded.world, tight, FirePlaten{loaded.top, -force}).converged);
+    const double settlement = y0 - platen_y(loaded);
+    ASSERT_GT(settlement, 0.0);
+    Specimen periodic = loaded, settled = loaded;
+    // The coarse correction's stiffness 20 % off the secant (the creep solver takes a load's secant,
+    // not a creep step's tangent).
+    FirePlaten platen{loaded.top, -1.01 * force};
+    platen.axial_stiffness = 0.8 * force / settlement;
+    platen.base_wall = loaded.bottom;
+    platen.coarse_interval = 400;  // about two transit times of the 80 rows at the scaled masses
+    platen.coarse_when_settled = false;
+    const FireResult a = fire_relax(periodic.world, fs, platen);
+    platen.coarse_when_settled = true;
+    const FireResult b = fire_relax(settled.world, fs, platen);
+    std::printf("[ measured ] coarse correction every 400 cycles: %llu cycles; also when the grains settle: %llu\n",
+                static_cast<unsigned long long>(a.cycles), static_cast<unsigned long long>(b.cycles));
+    ASSERT_TRUE(a.converged);
+    ASSERT_TRUE(b.converged);
+    // The same equilibrium to what the tolerance allows. The platen's force error (1e-6) moves it by
+    // 1e-6 of the settlement; a residual of 1e-6 of a contact force on every grain moves the grains
+    // through the softest (axial) mode by up to ~rows x 1e-6 of the settlement. Bound: twice that,
+    // 60x below the step's own settlement (1e-2), so a state the correction left wrong would show.
+    const double bound = 2.0 * kRows * fs.tolerance * settlement;
+    EXPECT_NEAR(platen_y(settled), platen_y(periodic), bound);
+    double worst = 0.0, shift = 0.0;
+    const auto& pa = periodic.world.particles();
+    const auto& pb = settled.world.particles();
+    for (std::size_t i = 0; i < pa.size(); ++i) shift += (pb.x[i] - pa.x[i]) / static_cast<double>(pa.size());
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        worst = std::max({worst, std::abs(pb.x[i] - pa.x[i] - shift), std::abs(pb.y[i] - pa.y[i])});
+    std::printf("[ measured ] platen difference / settlement = %.3g; worst grain %.3g (bound %.3g)\n",
+                std::abs(platen_y(settled) - platen_y(periodic)) / settlement, worst / settlement, bound / settlement);
+    EXPECT_LT(worst, bound);
+    EXPECT_LT(b.cycles, a.cycles);  // what it is for
+}
+
 TEST(Fire, IsBitIdenticalForOneAndTwoThreads) {
     // Large enough (2,400 grains, > 1 sum block and > kMinParallelItems contacts) that the parallel
     // loops really split; a fixed number of cycles so both runs do the same work.

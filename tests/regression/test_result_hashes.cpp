@@ -150,7 +150,7 @@ TEST(ResultHash, CreepInPhysicalTime) {
     const std::string text = creep_head("creep_implicit_hash", 1.0) +
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
-    expect_recorded_on_specimen(run_creep, text, "creep_implicit", "75f4022c3582b693");
+    expect_recorded_on_specimen(run_creep, text, "creep_implicit", "11a27519f30d6d58");
 }
 
 TEST(ResultHash, CreepInPhysicalTimeToFailure) {
@@ -160,7 +160,7 @@ TEST(ResultHash, CreepInPhysicalTimeToFailure) {
     const std::string text = creep_head("creep_implicit_failure_hash", 1.0) +
                              "[protocol]\nkind = \"creep\"\nstresses = [4e6, 9e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "equilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
-    expect_recorded_on_specimen(run_creep, text, "creep_implicit_failure", "c7f2ca49b4810efe");
+    expect_recorded_on_specimen(run_creep, text, "creep_implicit_failure", "fbae96caf5dfcc9b");
 }
 
 TEST(ResultHash, UniaxialInPhysicalTime) {
@@ -195,7 +195,7 @@ TEST(ResultHash, ConfinedCreepInPhysicalTime) {
     const std::string text = creep_head("confined_creep_hash", 1.0) +
                              "[protocol]\nkind = \"creep\"\nstresses = [6e6]\nduration = 7200.0\nsolver = \"implicit\"\n"
                              "confining_stress = 1e6\nequilibrium_tolerance = 1e-4\nrate_tolerance = 0.4\n[output]\nvtk = false\n";
-    expect_recorded_on_specimen(run_creep, text, "confined_creep", "2847123966b4883a");
+    expect_recorded_on_specimen(run_creep, text, "confined_creep", "6c527563bd6177b9");
 }
 
 TEST(ResultHash, PaperSpecimenGenesis) {
