@@ -64,6 +64,18 @@ void build(Specimen& s, int columns, int rows, unsigned seed) {
 
 double platen_y(const Specimen& s) { return s.world.walls()[s.top].p0.y; }
 
+// The largest difference of a grain's position between two solves of the same lattice: vertical, and
+// horizontal after the mean horizontal shift (the equilibrium is unique up to a horizontal translation).
+double worst_grain_difference(const Specimen& a, const Specimen& b) {
+    const auto& pa = a.world.particles();
+    const auto& pb = b.world.particles();
+    double worst = 0.0, shift = 0.0;
+    for (std::size_t i = 0; i < pa.size(); ++i) shift += (pa.x[i] - pb.x[i]) / static_cast<double>(pa.size());
+    for (std::size_t i = 0; i < pa.size(); ++i)
+        worst = std::max({worst, std::abs(pa.x[i] - pb.x[i] - shift), std::abs(pa.y[i] - pb.y[i])});
+    return worst;
+}
+
 TEST(Fire, ReachesTheEquilibriumOfLongDampedCyclingUnderAPlatenLoad) {
     const double stress = 5e6;  // [Pa], t = 1 m
     Specimen fire, explicit_run;
@@ -113,12 +125,7 @@ TEST(Fire, ReachesTheEquilibriumOfLongDampedCyclingUnderAPlatenLoad) {
     std::printf("[ measured ] platen difference / settlement = %.3g\n",
                 std::abs(platen_y(fire) - platen_y(explicit_run)) / settlement);
     EXPECT_NEAR(platen_y(fire), platen_y(explicit_run), 5e-5 * settlement);
-    double worst = 0.0, shift = 0.0;
-    const auto& a = fire.world.particles();
-    const auto& b = explicit_run.world.particles();
-    for (std::size_t i = 0; i < a.size(); ++i) shift += (a.x[i] - b.x[i]) / static_cast<double>(a.size());
-    for (std::size_t i = 0; i < a.size(); ++i)
-        worst = std::max({worst, std::abs(a.x[i] - b.x[i] - shift), std::abs(a.y[i] - b.y[i])});
+    const double worst = worst_grain_difference(fire, explicit_run);
     std::printf("[ measured ] worst grain position difference / settlement = %.3g\n", worst / settlement);
     EXPECT_LT(worst, 5e-5 * settlement);
     // FIRE's state is an equilibrium of the World's own damped cycle: 2,000 cycles from it (platen
@@ -190,12 +197,7 @@ TEST(Fire, PredictorCoarseCorrectionAndDensityScalingReachTheSameEquilibrium) {
     EXPECT_EQ(fast.world.particles().inv_mass, mass_before);  // the real masses are back
     // Same state to the path-memory bound of the test above (5e-5 of the settlement).
     EXPECT_NEAR(platen_y(fast), platen_y(plain), 5e-5 * settlement);
-    double worst = 0.0, shift = 0.0;
-    const auto& pa = plain.world.particles();
-    const auto& pb = fast.world.particles();
-    for (std::size_t i = 0; i < pa.size(); ++i) shift += (pb.x[i] - pa.x[i]) / static_cast<double>(pa.size());
-    for (std::size_t i = 0; i < pa.size(); ++i)
-        worst = std::max({worst, std::abs(pb.x[i] - pa.x[i] - shift), std::abs(pb.y[i] - pa.y[i])});
+    const double worst = worst_grain_difference(fast, plain);
     std::printf("[ measured ] worst grain position difference / settlement = %.3g\n", worst / settlement);
     EXPECT_LT(worst, 5e-5 * settlement);
     EXPECT_LT(b.cycles, a.cycles);  // what it is for (1,860 vs 2,660 here; 3-7x on creep specimens)
@@ -241,12 +243,7 @@ TEST(Fire, ACoarseCorrectionWhenTheGrainsSettleReachesTheSameEquilibriumSooner) 
     // 60x below the step's own settlement (1e-2), so a state the correction left wrong would show.
     const double bound = 2.0 * kRows * fs.tolerance * settlement;
     EXPECT_NEAR(platen_y(settled), platen_y(periodic), bound);
-    double worst = 0.0, shift = 0.0;
-    const auto& pa = periodic.world.particles();
-    const auto& pb = settled.world.particles();
-    for (std::size_t i = 0; i < pa.size(); ++i) shift += (pb.x[i] - pa.x[i]) / static_cast<double>(pa.size());
-    for (std::size_t i = 0; i < pa.size(); ++i)
-        worst = std::max({worst, std::abs(pb.x[i] - pa.x[i] - shift), std::abs(pb.y[i] - pa.y[i])});
+    const double worst = worst_grain_difference(settled, periodic);
     std::printf("[ measured ] platen difference / settlement = %.3g; worst grain %.3g (bound %.3g)\n",
                 std::abs(platen_y(settled) - platen_y(periodic)) / settlement, worst / settlement, bound / settlement);
     EXPECT_LT(worst, bound);
