@@ -118,13 +118,18 @@ double BasicWorld<Models>::unbalanced_force_ratio() const {
 
 template <class Models>
 double BasicWorld<Models>::mean_contact_force() const {
+    // Summed in fixed blocks (deterministic_sum.hpp): FIRE's convergence check calls it every 10 cycles,
+    // and serial it held the other threads at the next barrier. Counts are exact in any order.
     double sum = 0.0, count = 0.0;
     auto add = [&](auto, const auto& t) {
-        for (const auto& s : t.state) {
-            if (s.fn == 0.0 && s.fs == 0.0) continue;
-            sum += std::sqrt(s.fn * s.fn + s.fs * s.fs);  // not hypot: no overflow risk, and hypot is slow
-            count += 1.0;
-        }
+        const auto& state = t.state;
+        sum += deterministic_sum(state.size(), threads_, [&](std::size_t k) {
+            const auto& s = state[k];
+            return std::sqrt(s.fn * s.fn + s.fs * s.fs);  // 0 for a contact without force; not hypot: slow
+        });
+        count += deterministic_sum(state.size(), threads_, [&](std::size_t k) {
+            return state[k].fn == 0.0 && state[k].fs == 0.0 ? 0.0 : 1.0;
+        });
     };
     for_each_table(ball_tables_, add);
     for_each_table(wall_tables_, add);
