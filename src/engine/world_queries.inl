@@ -118,22 +118,28 @@ double BasicWorld<Models>::unbalanced_force_ratio() const {
 
 template <class Models>
 double BasicWorld<Models>::mean_contact_force() const {
-    // Summed in fixed blocks (deterministic_sum.hpp): FIRE's convergence check calls it every 10 cycles,
-    // and serial it held the other threads at the next barrier. Counts are exact in any order.
-    double sum = 0.0, count = 0.0;
+    // Summed in fixed blocks (deterministic_sum.hpp), force and count in one pass: FIRE's convergence
+    // check calls it every 10 cycles, and serial it held the other threads at the next barrier.
+    struct ForceCount {
+        double force = 0.0, count = 0.0;
+        ForceCount& operator+=(const ForceCount& o) {
+            force += o.force;
+            count += o.count;
+            return *this;
+        }
+    };
+    ForceCount total;
     auto add = [&](auto, const auto& t) {
         const auto& state = t.state;
-        sum += deterministic_sum(state.size(), threads_, [&](std::size_t k) {
+        total += deterministic_sum<ForceCount>(state.size(), threads_, [&](std::size_t k) {
             const auto& s = state[k];
-            return std::sqrt(s.fn * s.fn + s.fs * s.fs);  // 0 for a contact without force; not hypot: slow
-        });
-        count += deterministic_sum(state.size(), threads_, [&](std::size_t k) {
-            return state[k].fn == 0.0 && state[k].fs == 0.0 ? 0.0 : 1.0;
+            if (s.fn == 0.0 && s.fs == 0.0) return ForceCount{};
+            return ForceCount{std::sqrt(s.fn * s.fn + s.fs * s.fs), 1.0};  // not hypot: slow
         });
     };
     for_each_table(ball_tables_, add);
     for_each_table(wall_tables_, add);
-    return count > 0.0 ? sum / count : 0.0;
+    return total.count > 0.0 ? total.force / total.count : 0.0;
 }
 
 namespace detail {
