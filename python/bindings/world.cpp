@@ -79,7 +79,7 @@ py::dict table_columns(const ContactTable<M>& t) {
     for (const auto& field : M::state_fields()) {
         std::vector<double> v;
         v.reserve(t.size());
-        for (const auto& s : t.state) v.push_back(field.read(s));
+        for (std::size_t k = 0; k < t.size(); ++k) v.push_back(field.read(t.state[k], t.cold[k]));
         d[field.name] = array_copy(v);
     }
     return d;

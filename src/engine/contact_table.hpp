@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/broad_phase.hpp"
+#include "engine/models/cold_state.hpp"
 
 namespace creepdem {
 
@@ -19,17 +20,42 @@ template <class Model>
 struct ContactTable {
     using ModelType = Model;
     using State = typename Model::State;
+    using Cold = ColdStateOf<Model>;
     std::vector<ContactPair> pair;  ///< (ball i, ball j > i) or (ball, wall index)
-    std::vector<State> state;       ///< per-contact constants and history, named fields
+    std::vector<State> state;       ///< per-contact constants and history the force loop streams, named fields
+    std::vector<Cold> cold;         ///< the fields read only on rare events (engine/models/cold_state.hpp)
     std::size_t size() const { return pair.size(); }
     void clear() {
         pair.clear();
         state.clear();
+        cold.clear();
+    }
+    void reserve(std::size_t n) {
+        pair.reserve(n);
+        state.reserve(n);
+        cold.reserve(n);
+    }
+    /// Drops every row from n on.
+    void resize(std::size_t n) {
+        pair.resize(n);
+        state.resize(n);
+        cold.resize(n);
+    }
+    void push_back(const ContactPair& p, const State& s, const Cold& c = Cold{}) {
+        pair.push_back(p);
+        state.push_back(s);
+        cold.push_back(c);
+    }
+    /// Row `from` copied to row `to` (compaction, to <= from), every column.
+    void copy_row(std::size_t from, std::size_t to) {
+        pair[to] = pair[from];
+        state[to] = state[from];
+        cold[to] = cold[from];
     }
 };
 
 /// How many contacts ahead a force loop prefetches the contact state it will update (a parallel bond's
-/// is four cache lines, and the hardware prefetcher alone left the loop waiting on them: -7 % per
+/// was four cache lines then, three now, and the hardware prefetcher alone left the loop waiting on them: -7 % per
 /// step at 3, 6 or 12 ahead, bench/README.md). Any distance from 3 to 12 measured the same.
 inline constexpr std::ptrdiff_t kStatePrefetchDistance = 8;
 

@@ -5,6 +5,7 @@
 // The engine hook (world_step.inl, compute_forces): a model whose update() can break a bond provides
 //     static bool crack_pending(const State&);   // cheap test, called inside the parallel force loop
 //     static CrackReport take_crack(State&);     // returns the report and clears the flag
+// (take_crack(State&, Cold&) for a model with a cold part, engine/models/cold_state.hpp).
 // The kernel only sets a flag in its own State (no shared writes). The loop ORs the flags into an
 // OpenMP reduction; only when it is set does a serial pass walk that table in row order and call
 // take_crack, so the log has the same order for any thread count. The World adds what the kernel
@@ -16,6 +17,8 @@
 #include <span>
 #include <string>
 #include <string_view>
+
+#include "engine/models/cold_state.hpp"
 
 namespace creepdem {
 
@@ -88,9 +91,17 @@ std::string cracks_csv(std::span<const Crack> cracks);
 
 /// A contact model that reports bond failures to the crack log (see the top of this file).
 template <class M>
-concept ReportsCracks = requires(typename M::State& s, const typename M::State& cs) {
-    { M::crack_pending(cs) } -> std::same_as<bool>;
-    { M::take_crack(s) } -> std::same_as<CrackReport>;
+concept ReportsCracks = requires(typename M::State& s, const typename M::State& cs, ColdStateOf<M>& c) {
+    { M::crack_pending(cs) } -> std::same_as<bool>;  // from the hot state: read in the force loop
+    requires requires { { M::take_crack(s) } -> std::same_as<CrackReport>; }
+        || requires { { M::take_crack(s, c) } -> std::same_as<CrackReport>; };
 };
+
+/// The pending crack's report of one contact, its cold part passed where the model has one.
+template <ReportsCracks M>
+CrackReport take_crack_of(typename M::State& s, ColdStateOf<M>& c) {
+    if constexpr (HasColdState<M>) return M::take_crack(s, c);
+    else return M::take_crack(s);
+}
 
 }  // namespace creepdem

@@ -55,9 +55,9 @@ EnergyBalance BasicWorld<Models>::energy() const {
             // summaries' energies (and so the recorded result hashes) in the last bits
             const double overlap = pair_geometry_hypot(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]).overlap;
             strain += M::strain_energy(t.state[k], overlap);
-            friction += M::friction_energy(t.state[k]);
-            fracture += fracture_energy_of<M>(t.state[k]);
-            dissipated += M::dissipated_energy(t.state[k]);
+            friction += friction_energy_of<M>(t.state[k], t.cold[k]);
+            fracture += fracture_energy_of<M>(t.state[k], t.cold[k]);
+            dissipated += dissipated_energy_of<M>(t.state[k], t.cold[k]);
         }
     });
     for_each_table(wall_tables_, [&](auto, const auto& t) {
@@ -68,9 +68,9 @@ EnergyBalance BasicWorld<Models>::energy() const {
             const Vec2 c{p_.x[i], p_.y[i]};
             const double overlap = p_.radius[i] - length(c - closest_point_on_segment(w.p0, w.p1, c));
             strain += M::strain_energy(t.state[k], overlap);
-            friction += M::friction_energy(t.state[k]);
-            fracture += fracture_energy_of<M>(t.state[k]);
-            dissipated += M::dissipated_energy(t.state[k]);
+            friction += friction_energy_of<M>(t.state[k], t.cold[k]);
+            fracture += fracture_energy_of<M>(t.state[k], t.cold[k]);
+            dissipated += dissipated_energy_of<M>(t.state[k], t.cold[k]);
         }
     });
     e.strain = strain;

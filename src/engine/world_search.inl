@@ -31,16 +31,14 @@ void BasicWorld<Models>::search_contacts() {
                 const bool found = ci < cands.size() && cands[ci] == pr;
                 if (found) used[ci] = 1;
                 if (found || M::persists(table.state[k])) {
-                    table.pair[keep] = pr;
-                    table.state[keep] = table.state[k];
+                    table.copy_row(k, keep);
                     ++keep;
                 } else {
-                    retired_dissipation_ += M::dissipated_energy(table.state[k]);
-                    retired_fracture_ += fracture_energy_of<M>(table.state[k]);
+                    retired_dissipation_ += dissipated_energy_of<M>(table.state[k], table.cold[k]);
+                    retired_fracture_ += fracture_energy_of<M>(table.state[k], table.cold[k]);
                 }
             }
-            table.pair.resize(keep);
-            table.state.resize(keep);
+            table.resize(keep);
         });
         // New contacts, in candidate order (sorted), appended per table and merged in.
         std::array<std::vector<std::size_t>, std::tuple_size_v<Models>> added_from;  // candidate indices per model
@@ -57,20 +55,17 @@ void BasicWorld<Models>::search_contacts() {
             const auto& added = added_from[model_index];
             if (added.empty()) return;
             ContactTable<M> merged;
-            merged.pair.reserve(table.size() + added.size());
-            merged.state.reserve(table.size() + added.size());
+            merged.reserve(table.size() + added.size());
             std::size_t a = 0, b = 0;
             while (a < table.size() || b < added.size()) {
                 const bool take_old = b == added.size() || (a < table.size() && table.pair[a] < cands[added[b]]);
                 if (take_old) {
-                    merged.pair.push_back(table.pair[a]);
-                    merged.state.push_back(table.state[a]);
+                    merged.push_back(table.pair[a], table.state[a], table.cold[a]);
                     ++a;
                 } else {
                     const ContactPair pr = cands[added[b]];
                     const auto& params = std::get<typename M::Params>(specs_[spec_of[added[b]]]);
-                    merged.pair.push_back(pr);
-                    merged.state.push_back(M::create(params, geometry(pr.i, pr.j, with_wall)));
+                    merged.push_back(pr, M::create(params, geometry(pr.i, pr.j, with_wall)));
                     ++b;
                 }
             }
@@ -164,43 +159,37 @@ std::size_t BasicWorld<Models>::install_bonds(const Spec& bond, double gap_toler
                     if constexpr (std::is_same_v<M, B>) convert = convert && !B::persists(t.state[k]);
                     if (!convert) {
                         if constexpr (!std::is_same_v<M, B>) {
-                            t.pair[keep] = t.pair[k];
-                            t.state[keep] = t.state[k];
+                            t.copy_row(k, keep);
                             ++keep;
                         }
                         continue;
                     }
                     BState s = B::create_bonded(params, g, p_.id[i], p_.id[j]);
                     if constexpr (requires { s.linear.fs = t.state[k].fs; }) s.linear.fs = t.state[k].fs;
-                    retired_dissipation_ += M::dissipated_energy(t.state[k]);
-                    retired_fracture_ += fracture_energy_of<M>(t.state[k]);
+                    retired_dissipation_ += dissipated_energy_of<M>(t.state[k], t.cold[k]);
+                    retired_fracture_ += fracture_energy_of<M>(t.state[k], t.cold[k]);
                     ++installed;
                     if constexpr (std::is_same_v<M, B>) {
                         t.state[k] = s;  // an unbonded contact of the bond model: bonded in place
+                        t.cold[k] = {};  // its history retired above
                     } else {
                         moved.emplace_back(t.pair[k], s);
                     }
                 }
-                if constexpr (!std::is_same_v<M, B>) {
-                    t.pair.resize(keep);
-                    t.state.resize(keep);
-                }
+                if constexpr (!std::is_same_v<M, B>) t.resize(keep);
             });
             if (!moved.empty()) {
                 std::sort(moved.begin(), moved.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
                 auto& table = std::get<ContactTable<B>>(ball_tables_);
                 ContactTable<B> merged;
-                merged.pair.reserve(table.size() + moved.size());
-                merged.state.reserve(table.size() + moved.size());
+                merged.reserve(table.size() + moved.size());
                 std::size_t a = 0, b = 0;
                 while (a < table.size() || b < moved.size()) {
                     if (b == moved.size() || (a < table.size() && table.pair[a] < moved[b].first)) {
-                        merged.pair.push_back(table.pair[a]);
-                        merged.state.push_back(table.state[a]);
+                        merged.push_back(table.pair[a], table.state[a], table.cold[a]);
                         ++a;
                     } else {
-                        merged.pair.push_back(moved[b].first);
-                        merged.state.push_back(moved[b].second);
+                        merged.push_back(moved[b].first, moved[b].second);
                         ++b;
                     }
                 }

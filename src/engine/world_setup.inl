@@ -143,16 +143,15 @@ void BasicWorld<Models>::remove_particles(const std::vector<bool>& remove) {
             for (std::size_t k = 0; k < t.size(); ++k) {
                 const auto [i, j] = t.pair[k];
                 if (new_index[i] == UINT32_MAX || (!with_wall && new_index[j] == UINT32_MAX)) {
-                    retired_dissipation_ += M::dissipated_energy(t.state[k]);
-                    retired_fracture_ += fracture_energy_of<M>(t.state[k]);
+                    retired_dissipation_ += dissipated_energy_of<M>(t.state[k], t.cold[k]);
+                    retired_fracture_ += fracture_energy_of<M>(t.state[k], t.cold[k]);
                     continue;
                 }
+                t.copy_row(k, keep);
                 t.pair[keep] = {new_index[i], with_wall ? j : new_index[j]};
-                t.state[keep] = t.state[k];
                 ++keep;
             }
-            t.pair.resize(keep);
-            t.state.resize(keep);
+            t.resize(keep);
         });
     };
     remap(ball_tables_, false);

@@ -50,6 +50,7 @@ void BasicWorld<Models>::state_fields(Archive& a) {
             static_assert(RawBytes<typename std::remove_reference_t<decltype(table)>::State>);
             raw_vector(a, table.pair);
             raw_vector(a, table.state);
+            raw_vector(a, table.cold);
         });
     };
     tables(ball_tables_);

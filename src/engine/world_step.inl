@@ -19,7 +19,7 @@ template <class M>
 void BasicWorld<Models>::log_cracks(ContactTable<M>& table) {
     for (std::size_t k = 0; k < table.size(); ++k) {
         if (!M::crack_pending(table.state[k])) continue;
-        const CrackReport r = M::take_crack(table.state[k]);
+        const CrackReport r = take_crack_of<M>(table.state[k], table.cold[k]);
         const auto [i, j] = table.pair[k];
         const PairGeometry g = pair_geometry(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]);
         Crack c;
@@ -141,12 +141,13 @@ void BasicWorld<Models>::compute_forces() {
         ForceSlot* out = slots + table_offset_[table_index++];
         const ContactPair* pairs = t.pair.data();
         auto* states = t.state.data();
+        auto* colds = t.cold.data();  // touched only on a slip, a break or in a creep step (cold_state.hpp)
         const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(t.size());
         [[maybe_unused]] int broke = 0;  // any bond broken in this table (crack hook, crack.hpp)
         // Each thread its own copy of the pointers and settings (firstprivate): shared, they are read
         // through the closure on every contact, since a model's byte-sized stores (flags) may alias them.
 #pragma omp parallel for num_threads(threads_) schedule(static) if (count > kMinParallelItems) reduction(| : broke) \
-    firstprivate(px, py, pvx, pvy, pw, pr, pairs, states, out, dt, may_break, trial)
+    firstprivate(px, py, pvx, pvy, pw, pr, pairs, states, colds, out, dt, may_break, trial)
         for (std::ptrdiff_t k = 0; k < count; ++k) {
             prefetch_lines(states, k + kStatePrefetchDistance);
             const std::uint32_t i = pairs[k].i, j = pairs[k].j;
@@ -165,7 +166,7 @@ void BasicWorld<Models>::compute_forces() {
             kin.dtheta = (pw[j] - pw[i]) * dt;
             kin.bonds_may_break = may_break;
             kin.trial = trial;
-            const ContactForce f = M::update(states[k], kin, dt);
+            const ContactForce f = update_contact<M>(states[k], colds[k], kin, dt);
             if constexpr (ReportsCracks<M>) broke |= M::crack_pending(states[k]) ? 1 : 0;
             // Force on j = fn n + fs t; moments from the arms: M_i = -a_i fs, M_j = -a_j fs.
             out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, {-ai * f.fs - f.moment, -aj * f.fs + f.moment}};
@@ -198,7 +199,7 @@ void BasicWorld<Models>::compute_forces() {
             kin.dtheta = pw[i] * dt;
             kin.bonds_may_break = may_break;
             kin.trial = trial;
-            const ContactForce f = M::update(t.state[k], kin, dt);
+            const ContactForce f = update_contact<M>(t.state[k], t.cold[k], kin, dt);
             out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, {0.0, -aj * f.fs + f.moment}};
         }
     });

@@ -65,14 +65,16 @@ void for_each_table_in_step(World& world, TrialStep mode, F&& f) {
 void begin_creep_step(World& world, double h, TrialStep mode) {
     CREEPDEM_ASSERT(mode != TrialStep::None);
     for_each_table_in_step(world, mode, [&](auto& t) {
-        for (auto& s : t.state) ModelOf<decltype(t)>::begin_creep_step(s, h);
+        using M = ModelOf<decltype(t)>;
+        for (std::size_t k = 0; k < t.size(); ++k) begin_creep_step_of<M>(t.state[k], t.cold[k], h);
     });
     world.set_trial_step(mode);
 }
 
 void end_creep_step(World& world) {
     for_each_table_in_step(world, world.trial_step(), [&](auto& t) {
-        for (auto& s : t.state) ModelOf<decltype(t)>::end_creep_step(s);
+        using M = ModelOf<decltype(t)>;
+        for (std::size_t k = 0; k < t.size(); ++k) end_creep_step_of<M>(t.state[k], t.cold[k]);
     });
     world.set_trial_step(TrialStep::None);
 }
@@ -244,7 +246,7 @@ std::size_t break_bonds_due(World& world, const std::vector<BondRatio>& before, 
     const std::vector<BondRatio> due = due_bonds(before, after, h, t_event);
     for (const BondRatio& a : due) {
         for_each_bond_table(world, [&](std::size_t model, auto& t) {
-            if (model == a.model) ModelOf<decltype(t)>::force_break(t.state[a.index]);
+            if (model == a.model) force_break_of<ModelOf<decltype(t)>>(t.state[a.index], t.cold[a.index]);
         });
     }
     world.log_pending_cracks();

@@ -22,7 +22,7 @@
 
 namespace creepdem {
 
-inline constexpr std::uint32_t kCheckpointFormat = 4;  // 2: step control remembers failed solves; 3: the VTK frame schedule; 4: the grains' forces
+inline constexpr std::uint32_t kCheckpointFormat = 5;  // 2: step control remembers failed solves; 3: the VTK frame schedule; 4: the grains' forces; 5: contact tables' cold columns
 
 /// When and where a run saves itself.
 struct CheckpointPolicy {

@@ -31,6 +31,7 @@ std::uint64_t checkpoint_layout() {
     auto add = [&](const char* name, std::size_t size) { sizes += fmt::format(" {}={}", name, size); };
     std::apply([&](auto... m) {
         (add(decltype(m)::name.data(), sizeof(typename decltype(m)::State)), ...);
+        (add(decltype(m)::name.data(), sizeof(ColdStateOf<decltype(m)>)), ...);
         (add(decltype(m)::name.data(), sizeof(typename decltype(m)::Params)), ...);
     }, ModelList{});
     add("ModelSpec", sizeof(ModelSpec));

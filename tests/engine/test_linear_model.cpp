@@ -29,17 +29,18 @@ TEST(LinearModel, ShearForceIsCappedByFrictionAndSlipEnergyIsCounted) {
     p.shear_stiffness = 5.0e5;
     p.friction = 0.4;
     auto s = LinearModel::create(p, pair_geometry(1e-3, 1e-3));
+    LinearModel::Cold c;
     ContactKinematics k{.nx = 1, .ny = 0, .overlap = 1e-6, .vn = 0, .vs = 0, .dun = 0, .dus = 0, .dtheta = 0};  // overlap 1 um -> Fn = 1 N, cap 0.4 N
     k.dus = 0.5e-6;                                   // elastic: Fs = -0.25 N
-    auto f = LinearModel::update(s, k, 1.0);
+    auto f = LinearModel::update(s, c, k, 1.0);
     EXPECT_DOUBLE_EQ(f.fn, 1.0);
     EXPECT_DOUBLE_EQ(f.fs, -0.25);
-    EXPECT_EQ(s.slip_energy, 0.0);
+    EXPECT_EQ(c.slip_energy, 0.0);
     k.dus = 1.0e-6;                                   // trial -0.75 N -> capped at -0.4 N
-    f = LinearModel::update(s, k, 1.0);
+    f = LinearModel::update(s, c, k, 1.0);
     EXPECT_DOUBLE_EQ(f.fs, -0.4);
     // Elastic part of the increment: (0.4 - 0.25)/ks = 0.3 um; slip 0.7 um at mean force 0.325 N.
-    EXPECT_NEAR(s.slip_energy, 0.325 * 0.7e-6, 1e-18);
+    EXPECT_NEAR(c.slip_energy, 0.325 * 0.7e-6, 1e-18);
 }
 
 // Inside a trial step of the physical-time solver the shear force is a return mapping from the force
@@ -51,43 +52,48 @@ TEST(LinearModel, TrialStepShearForceIsAFunctionOfTheTotalIncrementOnly) {
     p.shear_stiffness = 5.0e5;
     p.friction = 0.4;
     ContactKinematics k{.nx = 1, .ny = 0, .overlap = 1e-6, .vn = 0, .vs = 0, .dun = 0, .dus = 0, .dtheta = 0};  // Fn = 1 N, cap 0.4 N
-    auto committed = LinearModel::create(p, pair_geometry(1e-3, 1e-3));
+    struct Contact {
+        LinearModel::State s;
+        LinearModel::Cold c;
+        double fs() const { return s.fs; }
+    };
+    Contact committed{LinearModel::create(p, pair_geometry(1e-3, 1e-3)), {}};
     k.dus = 0.4e-6;  // committed state: Fs0 = -0.2 N (elastic)
-    LinearModel::update(committed, k, 1.0);
-    ASSERT_DOUBLE_EQ(committed.fs, -0.2);
+    LinearModel::update(committed.s, committed.c, k, 1.0);
+    ASSERT_DOUBLE_EQ(committed.fs(), -0.2);
     // Path A: out to +2 um (trial -1.2 N, far past the cap) and back by 1.5 um: total +0.5 um.
     // Path B: straight to +0.5 um. Closed form for both: clamp(-0.2 - 5e5 * 0.5e-6) = -0.45 -> -0.4 N.
     // Path C: out to +2 um and back by 2.2 um: total -0.2 um, Fs = -0.2 + 0.1 = -0.1 N (no slip).
     auto run = [&](std::initializer_list<double> increments, bool trial) {
-        auto s = committed;
+        Contact x = committed;
         k.trial = trial ? TrialStep::ReturnMapping : TrialStep::None;
-        if (trial) LinearModel::begin_creep_step(s, 10.0);
+        if (trial) LinearModel::begin_creep_step(x.s, x.c, 10.0);
         for (double d : increments) {
             k.dus = d;
-            LinearModel::update(s, k, 1.0);
+            LinearModel::update(x.s, x.c, k, 1.0);
         }
-        return s;
+        return x;
     };
     const auto a = run({1.0e-6, 1.0e-6, -0.75e-6, -0.75e-6}, true);
     const auto b = run({0.5e-6}, true);
     const auto c = run({1.0e-6, 1.0e-6, -1.1e-6, -1.1e-6}, true);
-    EXPECT_NEAR(a.fs, -0.4, 1e-15);
-    EXPECT_NEAR(b.fs, -0.4, 1e-15);
-    EXPECT_NEAR(c.fs, -0.1, 1e-15);
+    EXPECT_NEAR(a.fs(), -0.4, 1e-15);
+    EXPECT_NEAR(b.fs(), -0.4, 1e-15);
+    EXPECT_NEAR(c.fs(), -0.1, 1e-15);
     // The incremental law on path A slips at the cap on the way out and unloads elastically from it:
     // -0.4 + 5e5 * 1.5e-6 = +0.35 N, 0.75 N away from the return mapping's answer.
     const auto a_incremental = run({1.0e-6, 1.0e-6, -0.75e-6, -0.75e-6}, false);
-    EXPECT_NEAR(a_incremental.fs, 0.35, 1e-15);
+    EXPECT_NEAR(a_incremental.fs(), 0.35, 1e-15);
     // The trial books no slip while it runs; end_creep_step books the step's: elastic part
     // (Fs0 - Fs)/ks = 0.4 um of 0.5 um, slip 0.1 um at the mean force 0.3 N.
-    EXPECT_EQ(a.slip_energy, committed.slip_energy);
+    EXPECT_EQ(a.c.slip_energy, committed.c.slip_energy);
     auto ended = a;
-    LinearModel::end_creep_step(ended);
-    EXPECT_NEAR(ended.slip_energy - committed.slip_energy, 0.3 * 0.1e-6, 1e-21);
-    EXPECT_EQ(ended.fs, a.fs);  // the converged trial is the committed state
+    LinearModel::end_creep_step(ended.s, ended.c);
+    EXPECT_NEAR(ended.c.slip_energy - committed.c.slip_energy, 0.3 * 0.1e-6, 1e-21);
+    EXPECT_EQ(ended.fs(), a.fs());  // the converged trial is the committed state
     auto ended_c = c;
-    LinearModel::end_creep_step(ended_c);
-    EXPECT_NEAR(ended_c.slip_energy, committed.slip_energy, 1e-21);  // no slip on path C
+    LinearModel::end_creep_step(ended_c.s, ended_c.c);
+    EXPECT_NEAR(ended_c.c.slip_energy, committed.c.slip_energy, 1e-21);  // no slip on path C
 }
 
 TEST(LinearModel, NoTensionAndShearResetWhenOpen) {
@@ -95,11 +101,12 @@ TEST(LinearModel, NoTensionAndShearResetWhenOpen) {
     p.normal_stiffness = 1.0e6;
     p.shear_stiffness = 1.0e6;
     auto s = LinearModel::create(p, pair_geometry(1e-3, 1e-3));
+    LinearModel::Cold c;
     ContactKinematics k{.nx = 1, .ny = 0, .overlap = 1e-6, .vn = 0, .vs = 0, .dun = 0, .dus = 1e-7, .dtheta = 0};
-    LinearModel::update(s, k, 1.0);
+    LinearModel::update(s, c, k, 1.0);
     EXPECT_NE(s.fs, 0.0);
     k.overlap = -1e-9;  // separated
-    const auto f = LinearModel::update(s, k, 1.0);
+    const auto f = LinearModel::update(s, c, k, 1.0);
     EXPECT_EQ(f.fn, 0.0);
     EXPECT_EQ(f.fs, 0.0);
     EXPECT_EQ(s.fs, 0.0);

@@ -25,6 +25,20 @@ ContactGeometry pair_geometry(double r1, double r2) { return {r1, r2, 1.0, 1.0, 
 
 PB::Params table7() { return test::table7_bond(); }
 
+// One bonded contact as a table row holds it: the hot State and its Cold part (cold_state.hpp), with
+// the kernel's calls that take both.
+struct Bond : PB::State {
+    PB::Cold cold{};
+};
+Bond bonded(const PB::Params& p, const ContactGeometry& g, std::uint32_t id1, std::uint32_t id2) {
+    return {PB::create_bonded(p, g, id1, id2), {}};
+}
+ContactForce update(Bond& b, const ContactKinematics& k, double dt) { return PB::update(b, b.cold, k, dt); }
+CrackReport take_crack(Bond& b) { return PB::take_crack(b, b.cold); }
+void force_break(Bond& b) { PB::force_break(b, b.cold); }
+double fracture_energy(const Bond& b) { return PB::fracture_energy(b, b.cold); }
+double dissipated_energy(const Bond& b) { return PB::dissipated_energy(b, b.cold); }
+
 ContactKinematics kin(double overlap, double dun, double dus, double dtheta) {
     return {.nx = 1, .ny = 0, .overlap = overlap, .vn = 0, .vs = 0, .dun = dun, .dus = dus, .dtheta = dtheta};
 }
@@ -33,7 +47,7 @@ TEST(ParallelBondModel, GeometryAndStiffnessFollowPotyondyCundall) {
     PB::Params p = table7();
     p.radius_multiplier = 0.8;
     const double r1 = 0.3e-3, r2 = 0.5e-3;
-    const auto s = PB::create_bonded(p, pair_geometry(r1, r2), 1, 2);
+    const auto s = bonded(p, pair_geometry(r1, r2), 1, 2);
     const double rb = 0.8 * r1, area = 2.0 * rb, inertia = 2.0 / 3.0 * rb * rb * rb;  // t = 1
     const double kn_bar = 1.45e9 / (r1 + r2), ks_bar = kn_bar / 2.0;                  // E_bar = kn_bar (R1 + R2)
     EXPECT_DOUBLE_EQ(s.radius, rb);
@@ -64,22 +78,22 @@ TEST(ParallelBondModel, GeometryAndStiffnessFollowPotyondyCundall) {
 TEST(ParallelBondModel, IncrementSignsMatchTheEngineConvention) {
     PB::Params p = table7();
     p.tensile_strength = p.cohesion = std::numeric_limits<double>::infinity();
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     // Closing by dun > 0 (no overlap yet: the linear part is off): compressive bond force, fn > 0.
-    auto f = PB::update(s, kin(-1e-6, 1e-9, 0.0, 0.0), 1.0);
+    auto f = update(s, kin(-1e-6, 1e-9, 0.0, 0.0), 1.0);
     EXPECT_DOUBLE_EQ(f.fn, s.kn_area * 1e-9);
     EXPECT_DOUBLE_EQ(s.bond_fn, s.kn_area * 1e-9);
     // Shear of body 2 along +t: the force on body 2 points along -t.
-    f = PB::update(s, kin(-1e-6, 0.0, 2e-9, 0.0), 1.0);
+    f = update(s, kin(-1e-6, 0.0, 2e-9, 0.0), 1.0);
     EXPECT_DOUBLE_EQ(f.fs, -s.ks_area * 2e-9);
     // Body 2 turned counter-clockwise relative to body 1: clockwise (negative) moment on body 2.
-    f = PB::update(s, kin(-1e-6, 0.0, 0.0, 3e-6), 1.0);
+    f = update(s, kin(-1e-6, 0.0, 0.0, 3e-6), 1.0);
     EXPECT_DOUBLE_EQ(f.moment, -s.kn_inertia * 3e-6);
     EXPECT_DOUBLE_EQ(f.fn, s.kn_area * 1e-9);  // earlier increments are kept
     EXPECT_DOUBLE_EQ(f.fs, -s.ks_area * 2e-9);
     // With overlap the linear part adds kn overlap in parallel.
     const double overlap = 1e-7;
-    f = PB::update(s, kin(overlap, 0.0, 0.0, 0.0), 1.0);
+    f = update(s, kin(overlap, 0.0, 0.0, 0.0), 1.0);
     EXPECT_DOUBLE_EQ(f.fn, s.linear.kn * overlap + s.kn_area * 1e-9);
     // Strain energy: F^2/(2 kn_bar A) + Fs^2/(2 ks_bar A) + M^2/(2 kn_bar I), plus the linear part.
     const double e_bond = s.bond_fn * s.bond_fn / (2 * s.kn_area) + s.bond_fs * s.bond_fs / (2 * s.ks_area) +
@@ -90,9 +104,9 @@ TEST(ParallelBondModel, IncrementSignsMatchTheEngineConvention) {
 
 // Steps at a constant increment until the bond breaks; returns the 1-based step of the break.
 template <class Kin>
-int steps_to_break(PB::State& s, Kin k, int max_steps) {
+int steps_to_break(Bond& s, Kin k, int max_steps) {
     for (int n = 1; n <= max_steps; ++n) {
-        PB::update(s, k, 1.0);
+        update(s, k, 1.0);
         if (!s.bonded) return n;
     }
     return -1;
@@ -101,14 +115,14 @@ int steps_to_break(PB::State& s, Kin k, int max_steps) {
 TEST(ParallelBondModel, TensionBreaksAtTheFirstStepWithSigmaAtLeastSigmaC) {
     PB::Params p = table7();
     p.cohesion = 40e6;  // apex c/tan(phi) = 69 MPa > sigma_c: see the Mohr-Coulomb apex test below
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     // Opening by delta per step: sigma_n = n kn_bar delta. Choose delta so that sigma_c is reached at
     // n = 400.5 (half a step from any integer, so accumulated rounding cannot move the break).
     const double kn_bar = s.kn_area / s.area;
     const double delta = p.tensile_strength / (kn_bar * 400.5);
     EXPECT_EQ(steps_to_break(s, kin(-1e-6, -delta, 0.0, 0.0), 1000), 401);
     ASSERT_TRUE(PB::crack_pending(s));
-    const CrackReport r = PB::take_crack(s);
+    const CrackReport r = take_crack(s);
     EXPECT_FALSE(PB::crack_pending(s));
     EXPECT_EQ(r.type, CrackType::Tension);
     EXPECT_DOUBLE_EQ(r.strength, 30e6);
@@ -119,53 +133,53 @@ TEST(ParallelBondModel, TensionBreaksAtTheFirstStepWithSigmaAtLeastSigmaC) {
     // The bond is gone in the same step, with its energy booked as fracture energy.
     EXPECT_EQ(s.bond_fn, 0.0);
     EXPECT_EQ(s.fn, 0.0);
-    EXPECT_NEAR(PB::fracture_energy(s), std::pow(r.stress * s.area, 2) / (2 * s.kn_area), 1e-9 * PB::fracture_energy(s));
-    EXPECT_DOUBLE_EQ(PB::dissipated_energy(s), PB::fracture_energy(s));
+    EXPECT_NEAR(fracture_energy(s), std::pow(r.stress * s.area, 2) / (2 * s.kn_area), 1e-9 * fracture_energy(s));
+    EXPECT_DOUBLE_EQ(dissipated_energy(s), fracture_energy(s));
 }
 
 TEST(ParallelBondModel, ShearBreaksWhenTauReachesCohesionPlusSigmaNTanPhi) {
     const PB::Params p = table7();
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area, ks_bar = s.ks_area / s.area;
     // Compress the bond to sigma_n = 5 MPa (no overlap, so the linear part is off), then shear.
     const double sigma_n = 5e6;
-    PB::update(s, kin(-1e-6, sigma_n / kn_bar, 0.0, 0.0), 1.0);
+    update(s, kin(-1e-6, sigma_n / kn_bar, 0.0, 0.0), 1.0);
     ASSERT_DOUBLE_EQ(s.bond_fn / s.area, sigma_n);
     const double tau_c = 11e6 + sigma_n * std::tan(30.0 * std::numbers::pi / 180.0);  // 13.887 MPa
     const double dus = tau_c / (ks_bar * 300.5);
     EXPECT_EQ(steps_to_break(s, kin(-1e-6, 0.0, dus, 0.0), 1000), 301);
-    const CrackReport r = PB::take_crack(s);
+    const CrackReport r = take_crack(s);
     EXPECT_EQ(r.type, CrackType::Shear);
     EXPECT_NEAR(r.strength, tau_c, 1e-12 * tau_c);
     EXPECT_GE(r.stress, r.strength);
     EXPECT_LT(r.stress - r.strength, ks_bar * dus);
     // Compression raises the shear strength: the same bond without normal stress breaks sooner.
-    auto u = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto u = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     EXPECT_EQ(steps_to_break(u, kin(-1e-6, 0.0, dus, 0.0), 1000),
               static_cast<int>(std::ceil(11e6 / (ks_bar * dus))));
     // Tension lowers it: sigma_n = -5 MPa gives c - 5 MPa tan(phi).
-    auto w = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
-    PB::update(w, kin(-1e-6, -sigma_n / kn_bar, 0.0, 0.0), 1.0);
+    auto w = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    update(w, kin(-1e-6, -sigma_n / kn_bar, 0.0, 0.0), 1.0);
     steps_to_break(w, kin(-1e-6, 0.0, dus, 0.0), 1000);
-    EXPECT_NEAR(PB::take_crack(w).strength, 11e6 - sigma_n * std::tan(std::numbers::pi / 6), 1e-12 * 11e6);
+    EXPECT_NEAR(take_crack(w).strength, 11e6 - sigma_n * std::tan(std::numbers::pi / 6), 1e-12 * 11e6);
 }
 
 TEST(ParallelBondModel, BendingBreaksInTensionWhenBetaMRbarOverIReachesSigmaC) {
     PB::Params p = table7();
     p.moment_contribution = 0.5;
     p.cohesion = std::numeric_limits<double>::infinity();
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area;
     // sigma = beta |M| R_bar / I with M = n kn_bar I dtheta: sigma = n beta kn_bar R_bar dtheta.
     const double dtheta = p.tensile_strength / (0.5 * kn_bar * s.radius * 200.5);
     EXPECT_EQ(steps_to_break(s, kin(-1e-6, 0.0, 0.0, -dtheta), 1000), 201);  // sign of M irrelevant
-    const CrackReport r = PB::take_crack(s);
+    const CrackReport r = take_crack(s);
     EXPECT_EQ(r.type, CrackType::Tension);
     EXPECT_LT(r.stress - 30e6, 0.5 * kn_bar * s.radius * dtheta);
     EXPECT_EQ(s.bond_moment, 0.0);
     // Bending and tension add: a bond pre-stretched to sigma_c/2 breaks at half the rotation.
-    auto t = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
-    PB::update(t, kin(-1e-6, -0.5 * p.tensile_strength / kn_bar, 0.0, 0.0), 1.0);
+    auto t = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    update(t, kin(-1e-6, -0.5 * p.tensile_strength / kn_bar, 0.0, 0.0), 1.0);
     EXPECT_EQ(steps_to_break(t, kin(-1e-6, 0.0, 0.0, dtheta), 1000), 101);  // 200.5/2 = 100.25
 }
 
@@ -174,7 +188,7 @@ TEST(ParallelBondModel, FailureRatioReachesOneAtTheBreakingStepAndForceBreakLogs
     // failure_ratio: it must reach 1 at exactly the step at which update() breaks the bond.
     PB::Params p = table7();
     p.cohesion = 40e6;
-    auto live = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto live = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     auto held = live;
     const double delta = p.tensile_strength / ((live.kn_area / live.area) * 400.5);
     const int breaks_at = steps_to_break(live, kin(-1e-6, -delta, 0.0, 0.0), 1000);
@@ -183,7 +197,7 @@ TEST(ParallelBondModel, FailureRatioReachesOneAtTheBreakingStepAndForceBreakLogs
     suspended.bonds_may_break = false;
     int reaches_one = -1;
     for (int n = 1; n <= 1000 && reaches_one < 0; ++n) {
-        PB::update(held, suspended, 1.0);
+        update(held, suspended, 1.0);
         if (PB::failure_ratio(held) >= 1.0) reaches_one = n;
     }
     EXPECT_EQ(reaches_one, breaks_at);
@@ -191,23 +205,23 @@ TEST(ParallelBondModel, FailureRatioReachesOneAtTheBreakingStepAndForceBreakLogs
     EXPECT_FALSE(PB::crack_pending(held));
     // ratio = sigma/sigma_c in pure tension (the shear ratio is 0 here).
     EXPECT_NEAR(PB::failure_ratio(held), 401.0 / 400.5, 1e-12);
-    PB::force_break(held);
+    force_break(held);
     EXPECT_FALSE(held.bonded);
     ASSERT_TRUE(PB::crack_pending(held));
-    const CrackReport r = PB::take_crack(held);
+    const CrackReport r = take_crack(held);
     EXPECT_EQ(r.type, CrackType::Tension);
     EXPECT_DOUBLE_EQ(r.strength, p.tensile_strength);
     EXPECT_EQ(held.bond_fn, 0.0);
     EXPECT_EQ(held.fn, held.linear.fn);
     EXPECT_EQ(PB::failure_ratio(held), -std::numeric_limits<double>::infinity());
     // In shear at zero normal stress the ratio is tau/c, and force_break logs a shear crack.
-    auto sh = PB::create_bonded(table7(), pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto sh = bonded(table7(), pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     ContactKinematics shear = kin(-1e-6, 0.0, 0.9 * 11e6 / (sh.ks_area / sh.area), 0.0);
     shear.bonds_may_break = false;
-    PB::update(sh, shear, 1.0);
+    update(sh, shear, 1.0);
     EXPECT_NEAR(PB::failure_ratio(sh), 0.9, 1e-12);
-    PB::force_break(sh);
-    EXPECT_EQ(PB::take_crack(sh).type, CrackType::Shear);
+    force_break(sh);
+    EXPECT_EQ(take_crack(sh).type, CrackType::Shear);
 }
 
 TEST(ParallelBondModel, MohrCoulombApexBelowTheTensileStrengthGivesShearCracksInPullOut) {
@@ -215,12 +229,12 @@ TEST(ParallelBondModel, MohrCoulombApexBelowTheTensileStrengthGivesShearCracksIn
     // sigma_n = -c/tan(phi). With Table 7 (c = 11 MPa, phi = 30 deg) that is 19.05 MPa < sigma_c =
     // 30 MPa, so a bond pulled straight apart (tau = 0) breaks in shear at 19.05 MPa, not in tension.
     const PB::Params p = table7();
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area;
     const double apex = 11e6 / std::tan(std::numbers::pi / 6);
     const double delta = apex / (kn_bar * 100.5);
     EXPECT_EQ(steps_to_break(s, kin(-1e-6, -delta, 0.0, 0.0), 1000), 101);
-    const CrackReport r = PB::take_crack(s);
+    const CrackReport r = take_crack(s);
     EXPECT_EQ(r.type, CrackType::Shear);
     EXPECT_EQ(r.stress, 0.0);
     EXPECT_LE(r.strength, 0.0);
@@ -250,16 +264,16 @@ TEST(ParallelBondModel, EachShearStrengthLawMeetsItsClosedFormUnderCompressionAn
         SCOPED_TRACE(fmt::format("{} at sigma_n = {} MPa", to_string(k.law), k.sigma_n / 1e6));
         PB::Params p = table7();
         p.shear_strength_law = k.law;
-        auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+        auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
         const double kn_bar = s.kn_area / s.area, ks_bar = s.ks_area / s.area;
-        PB::update(s, kin(k.sigma_n > 0 ? 1e-6 : -1e-6, k.sigma_n / kn_bar, 0.0, 0.0), 1.0);
+        update(s, kin(k.sigma_n > 0 ? 1e-6 : -1e-6, k.sigma_n / kn_bar, 0.0, 0.0), 1.0);
         ASSERT_TRUE(s.bonded);
         EXPECT_NEAR(s.bond_fn / s.area, k.sigma_n, 1e-9 * std::abs(k.sigma_n));
         const double dus = k.tau_c / (ks_bar * 200.5);  // tau_c reached in the 201st shear step
         int n = 1;
-        for (; n <= 400 && s.bonded; ++n) PB::update(s, kin(k.sigma_n > 0 ? 1e-6 : -1e-6, 0.0, dus, 0.0), 1.0);
+        for (; n <= 400 && s.bonded; ++n) update(s, kin(k.sigma_n > 0 ? 1e-6 : -1e-6, 0.0, dus, 0.0), 1.0);
         EXPECT_EQ(n - 1, 201);
-        const CrackReport r = PB::take_crack(s);
+        const CrackReport r = take_crack(s);
         EXPECT_EQ(r.type, CrackType::Shear);
         EXPECT_NEAR(r.strength, k.tau_c, 1e-9 * k.tau_c);
         EXPECT_NEAR(r.normal_stress, -k.sigma_n, 1e-9 * std::abs(k.sigma_n));
@@ -271,11 +285,11 @@ TEST(ParallelBondModel, UnderTheTensionCutoffABondPulledApartBreaksInTensionAtSi
     // holds past 19 MPa and breaks in tension at sigma_c = 30 MPa, under tension.
     PB::Params p = table7();
     p.shear_strength_law = ShearStrengthLaw::TensionCutoff;
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area;
     const double delta = 30e6 / (kn_bar * 100.5);
     EXPECT_EQ(steps_to_break(s, kin(-1e-6, -delta, 0.0, 0.0), 1000), 101);
-    const CrackReport r = PB::take_crack(s);
+    const CrackReport r = take_crack(s);
     EXPECT_EQ(r.type, CrackType::Tension);
     EXPECT_EQ(r.strength, 30e6);
     EXPECT_EQ(r.normal_stress, r.stress);  // no moment: the peripheral stress is the average one
@@ -288,12 +302,12 @@ TEST(ParallelBondModel, AsPrintedACompressedBondBreaksInShearAtTheMirroredApex) 
     // shear there, under compression.
     PB::Params p = table7();
     p.shear_strength_law = ShearStrengthLaw::AsPrinted;
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area;
     const double apex = 11e6 / std::tan(std::numbers::pi / 6);
     const double delta = apex / (kn_bar * 100.5);
     EXPECT_EQ(steps_to_break(s, kin(1e-6, delta, 0.0, 0.0), 1000), 101);
-    const CrackReport r = PB::take_crack(s);
+    const CrackReport r = take_crack(s);
     EXPECT_EQ(r.type, CrackType::Shear);
     EXPECT_EQ(r.stress, 0.0);
     EXPECT_LE(r.strength, 0.0);
@@ -316,32 +330,32 @@ TEST(ParallelBondModel, TheShearStrengthLawIsReadByName) {
 
 TEST(ParallelBondModel, TensionIsCheckedBeforeShear) {
     PB::Params p = table7();
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area, ks_bar = s.ks_area / s.area;
     // One step that exceeds both strengths: logged as tension.
-    PB::update(s, kin(-1e-6, -2 * p.tensile_strength / kn_bar, 2 * p.cohesion / ks_bar, 0.0), 1.0);
-    EXPECT_EQ(PB::take_crack(s).type, CrackType::Tension);
+    update(s, kin(-1e-6, -2 * p.tensile_strength / kn_bar, 2 * p.cohesion / ks_bar, 0.0), 1.0);
+    EXPECT_EQ(take_crack(s).type, CrackType::Tension);
 }
 
 TEST(ParallelBondModel, AfterBreakingItIsLinearFrictional) {
     const PB::Params p = table7();
-    auto s = PB::create_bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
+    auto s = bonded(p, pair_geometry(0.4e-3, 0.4e-3), 1, 2);
     const double kn_bar = s.kn_area / s.area;
-    PB::update(s, kin(-1e-6, -2 * p.tensile_strength / kn_bar, 0.0, 0.0), 1.0);
+    update(s, kin(-1e-6, -2 * p.tensile_strength / kn_bar, 0.0, 0.0), 1.0);
     ASSERT_FALSE(s.bonded);
-    ASSERT_EQ(PB::take_crack(s).type, CrackType::Tension);
+    ASSERT_EQ(take_crack(s).type, CrackType::Tension);
     EXPECT_FALSE(PB::persists(s));
     EXPECT_DOUBLE_EQ(PB::translational_stiffness(s), s.linear.kn + s.linear.ks);
     // No tension: opening further gives nothing.
-    auto f = PB::update(s, kin(-2e-6, -1e-7, 0.0, 1e-3), 1.0);
+    auto f = update(s, kin(-2e-6, -1e-7, 0.0, 1e-3), 1.0);
     EXPECT_EQ(f.fn, 0.0);
     EXPECT_EQ(f.fs, 0.0);
     EXPECT_EQ(f.moment, 0.0);
     // Back in contact: kn overlap, and the shear force is capped at mu Fn (PFC linear).
     const double overlap = 1e-7;
-    f = PB::update(s, kin(overlap, 0.0, 0.0, 0.0), 1.0);
+    f = update(s, kin(overlap, 0.0, 0.0, 0.0), 1.0);
     EXPECT_DOUBLE_EQ(f.fn, s.linear.kn * overlap);
-    f = PB::update(s, kin(overlap, 0.0, 10 * overlap, 0.0), 1.0);  // ks * 10 overlap >> mu kn overlap
+    f = update(s, kin(overlap, 0.0, 10 * overlap, 0.0), 1.0);  // ks * 10 overlap >> mu kn overlap
     EXPECT_DOUBLE_EQ(f.fs, -0.5 * s.linear.kn * overlap);
     EXPECT_FALSE(PB::crack_pending(s));  // a broken bond reports once
 }
@@ -389,7 +403,7 @@ TEST(ParallelBondModel, StrengthDrawsHaveTheGivenMeanAndSdAndDependOnlyOnThePair
             if (i == 3 && j == 7) {
                 EXPECT_EQ(ten[k], PB::draw_strengths(p, 7, 3).tensile);
             }
-    const auto st_bonded = PB::create_bonded(p, pair_geometry(1e-3, 1e-3), 7, 3);
+    const auto st_bonded = bonded(p, pair_geometry(1e-3, 1e-3), 7, 3);
     EXPECT_EQ(st_bonded.tensile_strength, PB::draw_strengths(p, 3, 7).tensile);
     EXPECT_EQ(st_bonded.cohesion, PB::draw_strengths(p, 3, 7).cohesion);
     // Another seed gives other values; no sd gives the mean exactly.

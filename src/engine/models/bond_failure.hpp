@@ -82,28 +82,28 @@ inline BondCheck nearer_failure_mode(double sigma, double sigma_c, double tau, d
 /// The failure record of one bonded contact, and its side of the crack hook. The strength a crack met
 /// is not stored: it is sigma_c, or tau_c of the normal stress kept here, and the model puts it back
 /// in take_crack() from its own constants (the same operations, so the same bits), which keeps the
-/// contact state of the force loop at its size.
+/// contact state of the force loop at its size. The flag of a break not yet logged is a byte the model
+/// keeps apart (`pending`, CrackType or 0): the force loop tests it on every contact, so a model with a
+/// cold part (cold_state.hpp) keeps it hot and this record cold.
 struct BondFailure {
     double fracture_energy = 0.0;    ///< bond strain energy released when it broke [J]
     double stress = 0.0;             ///< sigma or tau at failure [Pa]
     double normal_stress = 0.0;      ///< the bond's average normal stress -F_n/A at failure, tension > 0 [Pa]
-    std::uint8_t pending_crack = 0;  ///< CrackType of a break not yet logged; 0 = none
 
     /// Records a break for the crack log (the caller books the fracture energy). `normal_stress_at_failure`:
     /// -F_n/A before the bond lets go, tension > 0 [Pa].
-    void record(const BondCheck& c, double normal_stress_at_failure) {
-        pending_crack = static_cast<std::uint8_t>(c.type);
+    void record(const BondCheck& c, double normal_stress_at_failure, std::uint8_t& pending) {
+        pending = static_cast<std::uint8_t>(c.type);
         stress = c.stress;
         normal_stress = normal_stress_at_failure;
     }
-    bool crack_pending() const { return pending_crack != 0; }
     /// The report of the pending break, and the flag cleared. `bond_radius` R_bar [m]: the crack length
     /// is the bond diameter 2 R_bar (2D, per unit thickness). The strength met: `tensile_strength` for
     /// a tension crack, else tau_c(cohesion, -normal_stress, tan_phi, law) (bond_shear_strength).
-    CrackReport take_crack(double bond_radius, double tensile_strength, double cohesion, double tan_phi,
-                           ShearStrengthLaw law) {
-        const auto type = static_cast<CrackType>(pending_crack);
-        pending_crack = 0;
+    CrackReport take_crack(std::uint8_t& pending, double bond_radius, double tensile_strength, double cohesion,
+                           double tan_phi, ShearStrengthLaw law) const {
+        const auto type = static_cast<CrackType>(pending);
+        pending = 0;
         const double strength = type == CrackType::Tension
                                     ? tensile_strength
                                     : bond_shear_strength(cohesion, -normal_stress, tan_phi, law);

@@ -206,18 +206,18 @@ struct BurgersModel {
     /// The named contact state, field by field (state_fields.hpp).
     static std::array<StateField<State>, 12> state_fields() {
         return {{
-            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
-            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
-            StateField<State>{"active", "-", [](const State& s) { return s.active ? 1.0 : 0.0; }},
-            StateField<State>{"normal_force", "N", [](const State& s) { return s.normal.force; }},
-            StateField<State>{"normal_kelvin", "m", [](const State& s) { return s.normal.kelvin; }},
-            StateField<State>{"normal_dashpot", "m", [](const State& s) { return s.normal.dashpot; }},
-            StateField<State>{"shear_force", "N", [](const State& s) { return s.shear.force; }},
-            StateField<State>{"shear_kelvin", "m", [](const State& s) { return s.shear.kelvin; }},
-            StateField<State>{"shear_dashpot", "m", [](const State& s) { return s.shear.dashpot; }},
-            StateField<State>{"normal_gap", "m", [](const State& s) { return s.normal_gap; }},
-            StateField<State>{"viscous_energy", "J", [](const State& s) { return s.viscous_energy; }},
-            StateField<State>{"slip_energy", "J", [](const State& s) { return s.slip_energy; }},
+            StateField<State>{"fn", "N", [](const State& s, const NoColdState&) { return s.fn; }},
+            StateField<State>{"fs", "N", [](const State& s, const NoColdState&) { return s.fs; }},
+            StateField<State>{"active", "-", [](const State& s, const NoColdState&) { return s.active ? 1.0 : 0.0; }},
+            StateField<State>{"normal_force", "N", [](const State& s, const NoColdState&) { return s.normal.force; }},
+            StateField<State>{"normal_kelvin", "m", [](const State& s, const NoColdState&) { return s.normal.kelvin; }},
+            StateField<State>{"normal_dashpot", "m", [](const State& s, const NoColdState&) { return s.normal.dashpot; }},
+            StateField<State>{"shear_force", "N", [](const State& s, const NoColdState&) { return s.shear.force; }},
+            StateField<State>{"shear_kelvin", "m", [](const State& s, const NoColdState&) { return s.shear.kelvin; }},
+            StateField<State>{"shear_dashpot", "m", [](const State& s, const NoColdState&) { return s.shear.dashpot; }},
+            StateField<State>{"normal_gap", "m", [](const State& s, const NoColdState&) { return s.normal_gap; }},
+            StateField<State>{"viscous_energy", "J", [](const State& s, const NoColdState&) { return s.viscous_energy; }},
+            StateField<State>{"slip_energy", "J", [](const State& s, const NoColdState&) { return s.slip_energy; }},
         }};
     }
     static ContactForce update(State& s, const ContactKinematics& k, double dt);

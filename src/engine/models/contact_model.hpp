@@ -16,29 +16,58 @@
 
 #include "engine/contact_kinematics.hpp"
 #include "engine/crack.hpp"
+#include "engine/models/cold_state.hpp"
+#include "engine/models/state_fields.hpp"
 
 namespace creepdem {
 
 class TableReader;
 
+// ---- what every model has -----------------------------------------------------------------------------
+//
+// A model with a Cold part (engine/models/cold_state.hpp) takes it in the functions that need it, as
+// (State&, Cold&); the World calls every model through the adapters below, which pass it where it exists.
+
 template <class M>
 concept ContactModel = requires(TableReader& table, const typename M::Params& p, const ContactGeometry& g,
-                                typename M::State& s, const typename M::State& cs, const ContactKinematics& k,
-                                double x) {
+                                typename M::State& s, const typename M::State& cs, ColdStateOf<M>& c,
+                                const ColdStateOf<M>& cc, const ContactKinematics& k, double x) {
     { M::name } -> std::convertible_to<std::string_view>;           // the scenario's  model = "<name>"
     { M::read(table) } -> std::same_as<typename M::Params>;          // scenario keys -> Params
     { M::create(p, g) } -> std::same_as<typename M::State>;          // per-contact constants
-    { M::update(s, k, x) } -> std::same_as<ContactForce>;            // the kernel (pure, own State only)
+    requires requires { { M::update(s, k, x) } -> std::same_as<ContactForce>; }     // the kernel (pure, own
+        || requires { { M::update(s, c, k, x) } -> std::same_as<ContactForce>; };   // state only)
     { M::persists(cs) } -> std::same_as<bool>;                       // kept beyond the search skin?
     { M::translational_stiffness(cs) } -> std::convertible_to<double>;  // timestep estimate, servo gain
     { M::normal_stiffness(cs) } -> std::convertible_to<double>;      // its normal part (the wave speed)
     { M::rotational_stiffness(cs) } -> std::convertible_to<double>;
     { M::strain_energy(cs, x) } -> std::convertible_to<double>;      // energy balance [J]
-    { M::dissipated_energy(cs) } -> std::convertible_to<double>;
-    { M::friction_energy(cs) } -> std::convertible_to<double>;
+    requires requires { { M::dissipated_energy(cs) } -> std::convertible_to<double>; }
+        || requires { { M::dissipated_energy(cs, cc) } -> std::convertible_to<double>; };
+    requires requires { { M::friction_energy(cs) } -> std::convertible_to<double>; }
+        || requires { { M::friction_energy(cs, cc) } -> std::convertible_to<double>; };
     { cs.fn } -> std::convertible_to<double>;                         // last forces: outputs, pictures
     { cs.fs } -> std::convertible_to<double>;
 };
+
+/// The kernel of model M on one contact, its cold part passed where the model has one.
+template <class M>
+inline ContactForce update_contact(typename M::State& s, ColdStateOf<M>& c, const ContactKinematics& k, double dt) {
+    if constexpr (HasColdState<M>) return M::update(s, c, k, dt);
+    else return M::update(s, k, dt);
+}
+
+template <class M>
+double dissipated_energy_of(const typename M::State& s, const ColdStateOf<M>& c) {
+    if constexpr (HasColdState<M>) return M::dissipated_energy(s, c);
+    else return M::dissipated_energy(s);
+}
+
+template <class M>
+double friction_energy_of(const typename M::State& s, const ColdStateOf<M>& c) {
+    if constexpr (HasColdState<M>) return M::friction_energy(s, c);
+    else return M::friction_energy(s);
+}
 
 // ---- optional hooks ---------------------------------------------------------------------------------
 
@@ -55,8 +84,9 @@ concept BondedModel = requires(const typename M::Params& p, const ContactGeometr
 
 /// Bond strain energy released by breakage, booked apart from the dashpots' energy.
 template <class M>
-concept HasFractureEnergy = requires(const typename M::State& s) {
-    { M::fracture_energy(s) } -> std::convertible_to<double>;
+concept HasFractureEnergy = requires(const typename M::State& s, const ColdStateOf<M>& c) {
+    requires requires { { M::fracture_energy(s) } -> std::convertible_to<double>; }
+        || requires { { M::fracture_energy(s, c) } -> std::convertible_to<double>; };
 };
 
 /// An intact bond between the two grains, drawn as a bond in the specimen pictures.
@@ -74,9 +104,11 @@ concept HasBondMoment = HasBondState<M> && requires(const typename M::State& s) 
 /// Bond failures located in time by the physical-time creep solver: how close the bond is to breaking
 /// (>= 1 exactly when update() breaks it) and a break made now, in the mode nearer its strength.
 template <class M>
-concept LocatesBondFailure = HasBondState<M> && requires(typename M::State& s, const typename M::State& cs) {
+concept LocatesBondFailure = HasBondState<M> && requires(typename M::State& s, const typename M::State& cs,
+                                                         ColdStateOf<M>& c) {
     { M::failure_ratio(cs) } -> std::convertible_to<double>;
-    { M::force_break(s) } -> std::same_as<void>;
+    requires requires { { M::force_break(s) } -> std::same_as<void>; }
+        || requires { { M::force_break(s, c) } -> std::same_as<void>; };
 };
 
 /// Trial steps of the physical-time solver (World::set_trial_step): a law with a path-dependent part
@@ -85,9 +117,14 @@ concept LocatesBondFailure = HasBondState<M> && requires(typename M::State& s, c
 /// commits the converged trial and books its dissipation. A model without this hook must be
 /// path-independent over a solve (an elastic law).
 template <class M>
-concept TrialStepModel = requires(typename M::State& s, double h) {
-    { M::begin_creep_step(s, h) } -> std::same_as<void>;   // h: the creep step [s], 0 with the clock frozen
-    { M::end_creep_step(s) } -> std::same_as<void>;
+concept TrialStepModel = requires(typename M::State& s, ColdStateOf<M>& c, double h) {
+    requires requires {                                      // h: the creep step [s], 0 with the clock frozen
+        { M::begin_creep_step(s, h) } -> std::same_as<void>;
+        { M::end_creep_step(s) } -> std::same_as<void>;
+    } || requires {
+        { M::begin_creep_step(s, c, h) } -> std::same_as<void>;
+        { M::end_creep_step(s, c) } -> std::same_as<void>;
+    };
 };
 
 /// Creep steps of the physical-time solver: the state advances exactly over a step h while the
@@ -113,9 +150,28 @@ concept ScalesStrengths = requires(typename M::Params& p, double factor) {
 };
 
 template <class M>
-double fracture_energy_of(const typename M::State& s) {
-    if constexpr (HasFractureEnergy<M>) return M::fracture_energy(s);
-    else return 0.0;
+double fracture_energy_of(const typename M::State& s, const ColdStateOf<M>& c) {
+    if constexpr (!HasFractureEnergy<M>) return 0.0;
+    else if constexpr (HasColdState<M>) return M::fracture_energy(s, c);
+    else return M::fracture_energy(s);
+}
+
+template <class M>
+void force_break_of(typename M::State& s, ColdStateOf<M>& c) {
+    if constexpr (HasColdState<M>) M::force_break(s, c);
+    else M::force_break(s);
+}
+
+template <class M>
+void begin_creep_step_of(typename M::State& s, ColdStateOf<M>& c, double h) {
+    if constexpr (HasColdState<M>) M::begin_creep_step(s, c, h);
+    else M::begin_creep_step(s, h);
+}
+
+template <class M>
+void end_creep_step_of(typename M::State& s, ColdStateOf<M>& c) {
+    if constexpr (HasColdState<M>) M::end_creep_step(s, c);
+    else M::end_creep_step(s);
 }
 
 // ---- model lists --------------------------------------------------------------------------------------

@@ -40,7 +40,7 @@ struct LinearModel {
         double normal_damping_ratio = 0.0;  ///< beta_n [-], 0 <= beta_n < 1; critical damping = 1
     };
 
-    /// Per-contact constants and history.
+    /// Per-contact constants and history, read every step (the hot part, 56 bytes).
     struct State {
         double kn = 0.0;              ///< [N/m]
         double ks = 0.0;              ///< [N/m]
@@ -48,8 +48,11 @@ struct LinearModel {
         double cn = 0.0;              ///< normal dashpot [N s/m]
         double fn = 0.0;              ///< normal force of the last update, spring + dashpot [N]
         double fs = 0.0;              ///< shear force on body 2 along +t [N]
-        double slip_energy = 0.0;     ///< cumulative frictional dissipation [J]
         double dashpot_energy = 0.0;  ///< cumulative viscous dissipation [J]
+    };
+    /// What only a slip or a creep step reads (cold_state.hpp); Cold{} for a new contact.
+    struct Cold {
+        double slip_energy = 0.0;     ///< cumulative frictional dissipation [J]
         double fs_start = 0.0;        ///< trial step: fs committed when it began [N]
         double dus_step = 0.0;        ///< trial step: shear increment since it began (or since first touch) [m]
         bool closed_at_start = false; ///< trial step: touching when it began (keeps its history through openings)
@@ -58,28 +61,29 @@ struct LinearModel {
     /// Reads the parameters from a scenario table (docs/scenario.md, "linear").
     static Params read(TableReader& table);
     static State create(const Params& p, const ContactGeometry& g);
-    static ContactForce update(State& s, const ContactKinematics& k, double dt);
+    static ContactForce update(State& s, Cold& c, const ContactKinematics& k, double dt);
     /// The named contact state, field by field (state_fields.hpp).
-    static std::array<StateField<State>, 6> state_fields() {
+    static std::array<StateField<State, Cold>, 6> state_fields() {
+        using F = StateField<State, Cold>;
         return {{
-            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
-            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
-            StateField<State>{"kn", "N/m", [](const State& s) { return s.kn; }},
-            StateField<State>{"ks", "N/m", [](const State& s) { return s.ks; }},
-            StateField<State>{"slip_energy", "J", [](const State& s) { return s.slip_energy; }},
-            StateField<State>{"dashpot_energy", "J", [](const State& s) { return s.dashpot_energy; }},
+            F{"fn", "N", [](const State& s, const Cold&) { return s.fn; }},
+            F{"fs", "N", [](const State& s, const Cold&) { return s.fs; }},
+            F{"kn", "N/m", [](const State& s, const Cold&) { return s.kn; }},
+            F{"ks", "N/m", [](const State& s, const Cold&) { return s.ks; }},
+            F{"slip_energy", "J", [](const State&, const Cold& c) { return c.slip_energy; }},
+            F{"dashpot_energy", "J", [](const State& s, const Cold&) { return s.dashpot_energy; }},
         }};
     }
 
     // Trial-step hook of the physical-time solver (contact_model.hpp, TrialStepModel).
     /// The committed shear force is where the step's return mapping starts.
-    static void begin_creep_step(State& s, double /*h*/) {
-        s.fs_start = s.fs;
-        s.dus_step = 0.0;
-        s.closed_at_start = s.fn > 0.0;
+    static void begin_creep_step(const State& s, Cold& c, double /*h*/) {
+        c.fs_start = s.fs;
+        c.dus_step = 0.0;
+        c.closed_at_start = s.fn > 0.0;
     }
     /// The converged trial is the committed state; its slip is booked at the mean shear force.
-    static void end_creep_step(State& s);
+    static void end_creep_step(const State& s, Cold& c);
 
     static bool persists(const State&) { return false; }  ///< never kept beyond the search range
     static double translational_stiffness(const State& s) { return s.kn + s.ks; }
@@ -87,8 +91,8 @@ struct LinearModel {
     static double rotational_stiffness(const State&) { return 0.0; }
     /// Elastic energy stored in the springs [J]: Fn^2/(2 kn) + Fs^2/(2 ks).
     static double strain_energy(const State& s, double overlap);
-    static double dissipated_energy(const State& s) { return s.slip_energy + s.dashpot_energy; }
-    static double friction_energy(const State& s) { return s.slip_energy; }
+    static double dissipated_energy(const State& s, const Cold& c) { return c.slip_energy + s.dashpot_energy; }
+    static double friction_energy(const State&, const Cold& c) { return c.slip_energy; }
     /// Every stiffness and modulus times `factor` (calibration; the ratios between them are kept).
     static void scale_moduli(Params& p, double factor) {
         p.normal_stiffness *= factor;
@@ -102,14 +106,15 @@ std::string validate(const LinearModel::Params& p);
 
 // ---- hot kernel, inline so the per-model force loop is one tight loop ----------------------------
 
-inline ContactForce LinearModel::update(State& s, const ContactKinematics& k, double dt) {
+inline ContactForce LinearModel::update(State& s, Cold& c, const ContactKinematics& k, double dt) {
     if (k.overlap <= 0.0) {  // open: no force, shear history forgotten (PFC linear, inactive contact)
         s.fn = 0.0;
         s.fs = 0.0;
         // In a trial step a contact that touched when the step began keeps its committed history through
         // an opening on the solver's path (open at the step's end, it commits fs = 0); one that did not
         // starts its shear displacement at its first touch, as the incremental law does.
-        s.dus_step = k.trial == TrialStep::ReturnMapping && s.closed_at_start ? s.dus_step + k.dus : 0.0;
+        // (Outside trial steps dus_step is not read: begin_creep_step zeroes it.)
+        if (k.trial == TrialStep::ReturnMapping) c.dus_step = c.closed_at_start ? c.dus_step + k.dus : 0.0;
         return {};
     }
     const double fn_spring = s.kn * k.overlap;
@@ -117,9 +122,9 @@ inline ContactForce LinearModel::update(State& s, const ContactKinematics& k, do
     s.dashpot_energy += fn_dashpot * (-k.vn) * dt;
 
     if (k.trial == TrialStep::ReturnMapping) {  // from the committed force; the slip is booked at the end
-        s.dus_step += k.dus;
+        c.dus_step += k.dus;
         const double limit = s.mu * fn_spring;
-        s.fs = std::clamp(s.fs_start - s.ks * s.dus_step, -limit, limit);
+        s.fs = std::clamp(c.fs_start - s.ks * c.dus_step, -limit, limit);
         s.fn = fn_spring + fn_dashpot;
         return {s.fn, s.fs, 0.0};
     }
@@ -133,7 +138,7 @@ inline ContactForce LinearModel::update(State& s, const ContactKinematics& k, do
         const double elastic_dus = -(capped - fs_old) / s.ks;
         const double slip = k.dus - elastic_dus;
         const double work = 0.5 * (fs_old + capped) * slip;
-        s.slip_energy += work < 0.0 ? -work : work;
+        c.slip_energy += work < 0.0 ? -work : work;
         fs = capped;
     }
     s.fs = fs;
@@ -141,18 +146,18 @@ inline ContactForce LinearModel::update(State& s, const ContactKinematics& k, do
     return {s.fn, fs, 0.0};
 }
 
-inline void LinearModel::end_creep_step(State& s) {
+inline void LinearModel::end_creep_step(const State& s, Cold& c) {
     // Slip = total increment minus the elastic part (fs = fs_start - ks du_elastic); dissipated at the
     // mean shear force, as in update(). Open at the end: nothing booked (as update() on opening).
     if (s.fn == 0.0 && s.fs == 0.0) {
-        s.fs_start = s.dus_step = 0.0;
+        c.fs_start = c.dus_step = 0.0;
         return;
     }
-    const double slip = s.dus_step - (s.ks > 0.0 ? (s.fs_start - s.fs) / s.ks : 0.0);
-    const double work = 0.5 * (s.fs_start + s.fs) * slip;
-    s.slip_energy += work < 0.0 ? -work : work;
-    s.fs_start = s.fs;
-    s.dus_step = 0.0;
+    const double slip = c.dus_step - (s.ks > 0.0 ? (c.fs_start - s.fs) / s.ks : 0.0);
+    const double work = 0.5 * (c.fs_start + s.fs) * slip;
+    c.slip_energy += work < 0.0 ? -work : work;
+    c.fs_start = s.fs;
+    c.dus_step = 0.0;
 }
 
 }  // namespace creepdem

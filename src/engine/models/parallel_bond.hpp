@@ -66,7 +66,8 @@ struct ParallelBondModel {
         std::uint64_t strength_seed = 0;      ///< seed of the per-contact strength draws [-]
     };
 
-    /// Per-contact constants and history.
+    /// Per-contact constants and history, read every step (the hot part, 184 bytes; it was 248 before
+    /// the fields of Cold left the stream).
     struct State {
         LinearModel::State linear;    ///< the frictional part (its own force and energies)
         double fn = 0.0;              ///< total normal force, linear + bond, compression > 0 [N]
@@ -84,9 +85,14 @@ struct ParallelBondModel {
         double cohesion = 0.0;             ///< c of this bond [Pa]
         double tan_friction = 0.0;         ///< tan(phi_bar) [-]
         double moment_contribution = 1.0;  ///< beta_bar [-]
-        BondFailure failure;               ///< fracture energy and the break not yet logged
         bool bonded = false;
         ShearStrengthLaw shear_law = ShearStrengthLaw::Pfc;  ///< Params::shear_strength_law
+        std::uint8_t pending_crack = 0;    ///< CrackType of a break not yet logged; 0 = none
+    };
+    /// What only a slip, a break or a creep step reads (cold_state.hpp, 56 bytes); Cold{} for a new contact.
+    struct Cold {
+        LinearModel::Cold linear;  ///< the frictional part's slip energy and trial-step fields
+        BondFailure failure;       ///< fracture energy and the failure record
     };
 
     /// Per-contact strengths drawn for one bond.
@@ -100,19 +106,20 @@ struct ParallelBondModel {
     /// An unbonded contact (what the contact search creates): linear behaviour, bond constants set.
     static State create(const Params& p, const ContactGeometry& g);
     /// The named contact state, field by field (state_fields.hpp).
-    static std::array<StateField<State>, 11> state_fields() {
+    static std::array<StateField<State, Cold>, 11> state_fields() {
+        using F = StateField<State, Cold>;
         return {{
-            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
-            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
-            StateField<State>{"bonded", "-", [](const State& s) { return s.bonded ? 1.0 : 0.0; }},
-            StateField<State>{"bond_fn", "N", [](const State& s) { return s.bond_fn; }},
-            StateField<State>{"bond_fs", "N", [](const State& s) { return s.bond_fs; }},
-            StateField<State>{"bond_moment", "N m", [](const State& s) { return s.bond_moment; }},
-            StateField<State>{"bond_radius", "m", [](const State& s) { return s.radius; }},
-            StateField<State>{"tensile_strength", "Pa", [](const State& s) { return s.tensile_strength; }},
-            StateField<State>{"cohesion", "Pa", [](const State& s) { return s.cohesion; }},
-            StateField<State>{"linear_fn", "N", [](const State& s) { return s.linear.fn; }},
-            StateField<State>{"linear_fs", "N", [](const State& s) { return s.linear.fs; }},
+            F{"fn", "N", [](const State& s, const Cold&) { return s.fn; }},
+            F{"fs", "N", [](const State& s, const Cold&) { return s.fs; }},
+            F{"bonded", "-", [](const State& s, const Cold&) { return s.bonded ? 1.0 : 0.0; }},
+            F{"bond_fn", "N", [](const State& s, const Cold&) { return s.bond_fn; }},
+            F{"bond_fs", "N", [](const State& s, const Cold&) { return s.bond_fs; }},
+            F{"bond_moment", "N m", [](const State& s, const Cold&) { return s.bond_moment; }},
+            F{"bond_radius", "m", [](const State& s, const Cold&) { return s.radius; }},
+            F{"tensile_strength", "Pa", [](const State& s, const Cold&) { return s.tensile_strength; }},
+            F{"cohesion", "Pa", [](const State& s, const Cold&) { return s.cohesion; }},
+            F{"linear_fn", "N", [](const State& s, const Cold&) { return s.linear.fn; }},
+            F{"linear_fs", "N", [](const State& s, const Cold&) { return s.linear.fs; }},
         }};
     }
     /// A bonded contact between grains with user ids id1, id2 (World::install_bonds).
@@ -122,13 +129,13 @@ struct ParallelBondModel {
     /// on which body is 1 or 2, or on the thread count.
     static Strengths draw_strengths(const Params& p, std::uint32_t id1, std::uint32_t id2);
 
-    static ContactForce update(State& s, const ContactKinematics& k, double dt);
+    static ContactForce update(State& s, Cold& c, const ContactKinematics& k, double dt);
 
     // Trial-step hook of the physical-time solver (contact_model.hpp, TrialStepModel): the linear
     /// part's friction is a return mapping over the step; the bond is elastic (its increments add up
     /// to the total one whatever the path) and breaks only where the solver locates it.
-    static void begin_creep_step(State& s, double h) { LinearModel::begin_creep_step(s.linear, h); }
-    static void end_creep_step(State& s) { LinearModel::end_creep_step(s.linear); }
+    static void begin_creep_step(const State& s, Cold& c, double h) { LinearModel::begin_creep_step(s.linear, c.linear, h); }
+    static void end_creep_step(const State& s, Cold& c) { LinearModel::end_creep_step(s.linear, c.linear); }
 
     static bool persists(const State& s) { return s.bonded; }  ///< bonds are kept beyond the search range
     static double translational_stiffness(const State& s) {
@@ -142,11 +149,11 @@ struct ParallelBondModel {
     static double strain_energy(const State& s, double overlap);
     static double bond_strain_energy(const State& s);
     /// Linear slip and dashpot energy, plus the bond energy released by breakage [J].
-    static double dissipated_energy(const State& s) {
-        return LinearModel::dissipated_energy(s.linear) + s.failure.fracture_energy;
+    static double dissipated_energy(const State& s, const Cold& c) {
+        return LinearModel::dissipated_energy(s.linear, c.linear) + c.failure.fracture_energy;
     }
-    static double friction_energy(const State& s) { return LinearModel::friction_energy(s.linear); }
-    static double fracture_energy(const State& s) { return s.failure.fracture_energy; }
+    static double friction_energy(const State& s, const Cold& c) { return LinearModel::friction_energy(s.linear, c.linear); }
+    static double fracture_energy(const State&, const Cold& c) { return c.failure.fracture_energy; }
     static bool bond_intact(const State& s) { return s.bonded; }
     static double bond_moment(const State& s) { return s.bond_moment; }  ///< M_bar on body 2 [N m]
     /// Every stiffness and modulus of the linear part and the bond times `factor` (calibration).
@@ -165,8 +172,10 @@ struct ParallelBondModel {
     }
 
     // Crack hook (crack.hpp), shared with the smooth joint (bond_failure.hpp).
-    static bool crack_pending(const State& s) { return s.failure.crack_pending(); }
-    static CrackReport take_crack(State& s) { return s.failure.take_crack(s.radius, s.tensile_strength, s.cohesion, s.tan_friction, s.shear_law); }
+    static bool crack_pending(const State& s) { return s.pending_crack != 0; }
+    static CrackReport take_crack(State& s, Cold& c) {
+        return c.failure.take_crack(s.pending_crack, s.radius, s.tensile_strength, s.cohesion, s.tan_friction, s.shear_law);
+    }
 
     /// Peripheral stresses of the current bond force (P&C 2004 eq. 9) [Pa].
     static double tensile_stress(const State& s) {
@@ -187,17 +196,17 @@ struct ParallelBondModel {
     }
     /// Breaks the bond now, in the mode nearer its strength (an event located in time by the creep
     /// solver); logged like any break.
-    static void force_break(State& s) {
+    static void force_break(State& s, Cold& c) {
         if (!s.bonded) return;
-        s.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)),
-                         normal_stress(s));
-        release_bond(s);
+        c.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)),
+                         normal_stress(s), s.pending_crack);
+        release_bond(s, c);
         s.fn = s.linear.fn;
         s.fs = s.linear.fs;
     }
     /// The bond's force and moment go, its strain energy is booked as fracture energy.
-    static void release_bond(State& s) {
-        s.failure.fracture_energy += bond_strain_energy(s);
+    static void release_bond(State& s, Cold& c) {
+        c.failure.fracture_energy += bond_strain_energy(s);
         s.bond_fn = s.bond_fs = s.bond_moment = 0.0;
         s.bonded = false;
     }
@@ -208,8 +217,8 @@ std::string validate(const ParallelBondModel::Params& p);
 
 // ---- hot kernel, inline so the per-model force loop is one tight loop ----------------------------
 
-inline ContactForce ParallelBondModel::update(State& s, const ContactKinematics& k, double dt) {
-    const ContactForce lin = LinearModel::update(s.linear, k, dt);  // the frictional part, unchanged
+inline ContactForce ParallelBondModel::update(State& s, Cold& c, const ContactKinematics& k, double dt) {
+    const ContactForce lin = LinearModel::update(s.linear, c.linear, k, dt);  // the frictional part, unchanged
     if (s.bonded) {
         s.bond_fn += s.kn_area * k.dun;           // compression > 0 (PFC: -kn_bar A d(delta_n))
         s.bond_fs -= s.ks_area * k.dus;
@@ -219,8 +228,8 @@ inline ContactForce ParallelBondModel::update(State& s, const ContactKinematics&
                 return std::pair{shear_stress(s), shear_strength(s)};
             });
             if (check.broke()) {
-                s.failure.record(check, normal_stress(s));
-                release_bond(s);
+                c.failure.record(check, normal_stress(s), s.pending_crack);
+                release_bond(s, c);
             }
         }
     }

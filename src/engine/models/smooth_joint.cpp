@@ -51,7 +51,7 @@ SmoothJointModel::State SmoothJointModel::create_bonded(const Params& p, const C
 void SmoothJointModel::force_break(State& s) {
     if (!s.bonded) return;
     s.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)),
-                     tensile_stress(s));
+                     tensile_stress(s), s.pending_crack);
     const double before = strain_energy(s, 0.0);
     s.bonded = false;
     if (s.overlap <= 0.0) {  // as update(): an open unbonded joint carries nothing

@@ -92,7 +92,7 @@ struct SmoothJointModel {
         double tan_friction = 0.0;      ///< tan(phi) [-]
         double centre_gap = 0.0;        ///< surface gap along the centre line at the last update [m]
         double slip_energy = 0.0;       ///< frictional dissipation [J]
-        BondFailure failure;            ///< fracture energy and the break not yet logged
+        BondFailure failure;            ///< fracture energy and the failure record
         double fs_start = 0.0;          ///< trial step: joint_fs committed when it began [N]
         double dus_step = 0.0;          ///< trial step: dU_s since it began [m]
         double slip_step = 0.0;         ///< trial step: slip of the current trial (>= 0) [m]
@@ -100,6 +100,7 @@ struct SmoothJointModel {
         bool oriented = false;          ///< n_j turned towards body 2 (first update done)
         bool bonded = false;
         ShearStrengthLaw shear_law = ShearStrengthLaw::Pfc;  ///< Params::shear_strength_law
+        std::uint8_t pending_crack = 0;  ///< CrackType of a break not yet logged; 0 = none
     };
 
     static Params read(TableReader& table);
@@ -108,16 +109,16 @@ struct SmoothJointModel {
     /// The named contact state, field by field (state_fields.hpp).
     static std::array<StateField<State>, 10> state_fields() {
         return {{
-            StateField<State>{"fn", "N", [](const State& s) { return s.fn; }},
-            StateField<State>{"fs", "N", [](const State& s) { return s.fs; }},
-            StateField<State>{"bonded", "-", [](const State& s) { return s.bonded ? 1.0 : 0.0; }},
-            StateField<State>{"joint_fn", "N", [](const State& s) { return s.joint_fn; }},
-            StateField<State>{"joint_fs", "N", [](const State& s) { return s.joint_fs; }},
-            StateField<State>{"joint_overlap", "m", [](const State& s) { return s.overlap; }},
-            StateField<State>{"joint_nx", "-", [](const State& s) { return s.jx; }},
-            StateField<State>{"joint_ny", "-", [](const State& s) { return s.jy; }},
-            StateField<State>{"tensile_strength", "Pa", [](const State& s) { return s.tensile_strength; }},
-            StateField<State>{"cohesion", "Pa", [](const State& s) { return s.cohesion; }},
+            StateField<State>{"fn", "N", [](const State& s, const NoColdState&) { return s.fn; }},
+            StateField<State>{"fs", "N", [](const State& s, const NoColdState&) { return s.fs; }},
+            StateField<State>{"bonded", "-", [](const State& s, const NoColdState&) { return s.bonded ? 1.0 : 0.0; }},
+            StateField<State>{"joint_fn", "N", [](const State& s, const NoColdState&) { return s.joint_fn; }},
+            StateField<State>{"joint_fs", "N", [](const State& s, const NoColdState&) { return s.joint_fs; }},
+            StateField<State>{"joint_overlap", "m", [](const State& s, const NoColdState&) { return s.overlap; }},
+            StateField<State>{"joint_nx", "-", [](const State& s, const NoColdState&) { return s.jx; }},
+            StateField<State>{"joint_ny", "-", [](const State& s, const NoColdState&) { return s.jy; }},
+            StateField<State>{"tensile_strength", "Pa", [](const State& s, const NoColdState&) { return s.tensile_strength; }},
+            StateField<State>{"cohesion", "Pa", [](const State& s, const NoColdState&) { return s.cohesion; }},
         }};
     }
     /// A bonded joint (World::install_bonds): unbonded if the parameters have no strength.
@@ -148,8 +149,10 @@ struct SmoothJointModel {
 
     // Crack hook (crack.hpp), shared with the parallel bond (bond_failure.hpp): a bonded joint that
     // breaks is a micro-crack.
-    static bool crack_pending(const State& s) { return s.failure.crack_pending(); }
-    static CrackReport take_crack(State& s) { return s.failure.take_crack(s.radius, s.tensile_strength, s.cohesion, s.tan_friction, s.shear_law); }
+    static bool crack_pending(const State& s) { return s.pending_crack != 0; }
+    static CrackReport take_crack(State& s) {
+        return s.failure.take_crack(s.pending_crack, s.radius, s.tensile_strength, s.cohesion, s.tan_friction, s.shear_law);
+    }
 
     /// Peripheral stresses of the joint's current force [Pa]: sigma tension > 0, tau, and tau_c.
     static double tensile_stress(const State& s) { return -s.joint_fn / s.area; }
@@ -217,7 +220,7 @@ inline ContactForce SmoothJointModel::update(State& s, const ContactKinematics& 
         if (check.broke()) {
             broke_now = true;
             s.bonded = false;
-            s.failure.record(check, -fn / s.area);
+            s.failure.record(check, -fn / s.area, s.pending_crack);
             s.failure.fracture_energy += fn * fn / (2.0 * s.kn_area) + fs * fs / (2.0 * s.ks_area);  // minus what stays, below
             s.fs_start = fs_old;  // a trial's return mapping starts at the break (this cycle's dU_s follows)
             s.dus_step = s.slip_step = 0.0;
