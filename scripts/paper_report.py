@@ -185,7 +185,7 @@ def creep_group_line(key, rows, sweep_dir):
     failures = [failure_of(r, sweep_dir) for r in done if r["failed"] == "true"]
     reading = "E3 split (0.725 + 0.725 GPa)" if e_bond < 1.0e9 else "E3 each (1.45 GPa)"
     creep = [pct([cell(r, f"stages.{k}.creep_strain") for r in done]) for k in range(4)]
-    stage_text = ", ".join(f"{st}{'L' if load else ''}" for st, _, load in sorted(failures)) or "none"
+    stage_text = ", ".join(f"{st}{'L' if load else ''}" for st, _, load in sorted(failures)) or ("none" if done else "–")
     by_creep = [h for _, h, load in failures if not load]
     missing = {}
     for r in rows:
@@ -194,7 +194,7 @@ def creep_group_line(key, rows, sweep_dir):
     runs = f"{len(done)}/{len(rows)}" + (" (" + ", ".join(f"{n} {k}" for k, n in sorted(missing.items())) + ")"
                                          if missing else "")
     return (f"| {radius * 1e3:g} mm | {rule} | {reading} | {runs} | "
-            f"{stage_text} | {mean_sd(by_creep)} | " + " | ".join(creep) + " |"), failures, len(done)
+            f"{stage_text} | {mean_sd(by_creep)} | " + " | ".join(creep) + " |"), failures, len(done), len(rows)
 
 
 # Fig. 7: attenuated and steady creep at 2-8 MPa, creep failure at 10 MPa (stage 5).
@@ -202,9 +202,9 @@ def creep_group_line(key, rows, sweep_dir):
 def creep_table(group_map, sweep_dir):
     outcome, rows = {}, []
     for key in sorted(group_map, key=lambda k: (k[2] < 1e9, k[0], k[1])):
-        text, failures, n = creep_group_line(key, group_map[key], sweep_dir)
+        text, failures, n, total = creep_group_line(key, group_map[key], sweep_dir)
         rows.append(text)
-        outcome[key] = (sum(1 for st, _, load in failures if st == 5 and not load), n)
+        outcome[key] = (sum(1 for st, _, load in failures if st == 5 and not load), n, total)
     return outcome, rows
 
 
@@ -240,16 +240,17 @@ split_key = (0.45e-3, "either", 0.725e9)
 
 
 def outcome_text_in(outcome, key):
-    if key not in outcome:
+    if key not in outcome or outcome[key][1] == 0:
         return "not run"
-    fifth, n = outcome[key]
-    return f"{fifth} of {n} seeds fail by creep during the 10 MPa stage"
+    fifth, n, total = outcome[key]
+    so_far = f" ({n} of its {total} runs done so far)" if n < total else ""
+    return f"{fifth} of {n} seeds fail by creep during the 10 MPa stage{so_far}"
 
 
 def outcome_match_in(outcome, key):
     if key not in outcome or outcome[key][1] == 0:
         return "not run"
-    fifth, n = outcome[key]
+    fifth, n, _ = outcome[key]
     return "yes" if fifth == n else ("partly" if fifth > 0 else "no")
 
 
@@ -504,15 +505,16 @@ for r in paper_size_rows:
         out("")
 out(f"On the small specimen the calibrated 0.485 mm reproduces the paper's outcome in {small_default[0]} of "
     f"{small_default[1]} seeds: it is a calibration target for one specimen, not a prediction, and the rows")
-big_default = paper_size_outcome.get(default_key, (0, 0))
-big_paper = paper_size_outcome.get(paper_key, (0, 0))
+big_default = paper_size_outcome.get(default_key, (0, 0, 0))
+big_paper = paper_size_outcome.get(paper_key, (0, 0, 0))
 if big_default[1]:
     out(f"above are its spread. At the paper's size it does in {big_default[0]} of {big_default[1]} other specimens "
         "(seed 7, the example, is the one it was checked on).")
 else:
     out("above are its spread. Its paper-size seed statistics are not run yet (about 26 min per run on one core).")
 if big_paper[1]:
-    out(f"The paper's own 0.45 mm split at the paper's size reproduces it in {big_paper[0]} of {big_paper[1]} specimens; "
+    so_far = f" ({big_paper[1]} of its {big_paper[2]} runs done so far)" if big_paper[1] < big_paper[2] else ""
+    out(f"The paper's own 0.45 mm split at the paper's size reproduces it in {big_paper[0]} of {big_paper[1]} specimens{so_far}; "
         "the failure stages above say where it fails instead.")
 out("")
 
