@@ -1,5 +1,6 @@
 // World bookkeeping: contact history survives contact searches, particles can be removed.
 #include <cmath>
+#include <cstddef>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +33,49 @@ TEST(World, ShearHistorySurvivesContactSearch) {
     EXPECT_EQ(world.ball_table<LinearModel>().size(), 1u);
     // One more increment of the same sign: history kept, not restarted from zero.
     EXPECT_NEAR(world.ball_table<LinearModel>().state[0].fs, 2.0 * fs_before, 1e-3 * std::abs(fs_before));
+}
+
+// A linear contact's slip energy lives in its table's cold column (engine/models/cold_state.hpp): when a
+// search retires an earlier row, the surviving contact's cold part must move with it. A sliding pair
+// beside a pair that flies apart (and leaves the table first) books exactly the slip energy of the
+// same sliding pair alone: the same operations on the same numbers, so the same bits.
+TEST(World, SlipEnergyStaysWithItsContactWhenAnEarlierRowIsRetired) {
+    auto run = [](bool with_pair_flying_apart, std::size_t& contacts_left) {
+        WorldSettings ws;
+        ws.local_damping = 0.0;
+        ws.timestep = 1e-7;
+        World world(ws);
+        LinearModel::Params lp;
+        lp.normal_stiffness = 1e6;
+        lp.shear_stiffness = 1e6;
+        lp.friction = 0.01;  // cap 0.01 N at 1 um overlap: sliding after ~100 steps of 1e-10 m
+        world.set_default_models(lp, lp);
+        if (with_pair_flying_apart) {  // rows (0, 1): first in the table
+            world.add_particle(-10e-3, 0.0, 1e-3, 2600.0);
+            world.add_particle(-8.001e-3, 0.0, 1e-3, 2600.0);
+        }
+        const std::size_t a = world.particles().size();
+        world.add_particle(0.0, 0.0, 1e-3, 2600.0);
+        world.add_particle(1.999e-3, 0.0, 1e-3, 2600.0);  // overlap 1 um
+        auto& p = world.particles();
+        if (with_pair_flying_apart) {  // 2e-6 m apart per step: beyond the 0.2 mm skin after 100 steps
+            p.vx[0] = -10.0;
+            p.vx[1] = 10.0;
+        }
+        p.inv_mass[a] = 0.0;  // hold one ball, slide the other tangentially
+        p.inv_inertia[a] = 0.0;
+        p.vy[a + 1] = 1e-3;
+        for (int n = 0; n < 600; ++n) world.step();
+        contacts_left = world.ball_table<LinearModel>().size();
+        return world.energy().friction;
+    };
+    std::size_t left_alone = 0, left_beside = 0;
+    const double alone = run(false, left_alone);
+    const double beside = run(true, left_beside);
+    ASSERT_EQ(left_alone, 1u);
+    ASSERT_EQ(left_beside, 1u);  // the pair that flew apart was retired by a search
+    ASSERT_GT(alone, 0.0);       // the pair slid
+    EXPECT_EQ(beside, alone);
 }
 
 TEST(World, RemoveParticlesKeepsOrderAndContacts) {
