@@ -239,12 +239,15 @@ paper_key = (0.45e-3, "either", 1.45e9)
 split_key = (0.45e-3, "either", 0.725e9)
 
 
+def runs_so_far(n, total):
+    return f" ({n} of its {total} runs done so far)" if n < total else ""
+
+
 def outcome_text_in(outcome, key):
     if key not in outcome or outcome[key][1] == 0:
         return "not run"
     fifth, n, total = outcome[key]
-    so_far = f" ({n} of its {total} runs done so far)" if n < total else ""
-    return f"{fifth} of {n} seeds fail by creep during the 10 MPa stage{so_far}"
+    return f"{fifth} of {n} seeds fail by creep during the 10 MPa stage{runs_so_far(n, total)}"
 
 
 def outcome_match_in(outcome, key):
@@ -513,8 +516,8 @@ if big_default[1]:
 else:
     out("above are its spread. Its paper-size seed statistics are not run yet (about 26 min per run on one core).")
 if big_paper[1]:
-    so_far = f" ({big_paper[1]} of its {big_paper[2]} runs done so far)" if big_paper[1] < big_paper[2] else ""
-    out(f"The paper's own 0.45 mm split at the paper's size reproduces it in {big_paper[0]} of {big_paper[1]} specimens{so_far}; "
+    out(f"The paper's own 0.45 mm split at the paper's size reproduces it in {big_paper[0]} of {big_paper[1]} specimens"
+        f"{runs_so_far(big_paper[1], big_paper[2])}; "
         "the failure stages above say where it fails instead.")
 out("")
 

@@ -9,7 +9,8 @@
 namespace creepdem {
 namespace {
 
-TEST(World, ShearHistorySurvivesContactSearch) {
+// Linear contacts (kn = ks = 1e6 N/m) with the given friction, no local damping, a fixed 1e-7 s step.
+World undamped_linear_world(double friction) {
     WorldSettings ws;
     ws.local_damping = 0.0;
     ws.timestep = 1e-7;
@@ -17,8 +18,13 @@ TEST(World, ShearHistorySurvivesContactSearch) {
     LinearModel::Params lp;
     lp.normal_stiffness = 1e6;
     lp.shear_stiffness = 1e6;
-    lp.friction = 10.0;
+    lp.friction = friction;
     world.set_default_models(lp, lp);
+    return world;
+}
+
+TEST(World, ShearHistorySurvivesContactSearch) {
+    World world = undamped_linear_world(10.0);
     world.add_particle(0.0, 0.0, 1e-3, 2600.0);
     world.add_particle(1.999e-3, 0.0, 1e-3, 2600.0);  // overlap 1 um
     auto& p = world.particles();
@@ -41,15 +47,7 @@ TEST(World, ShearHistorySurvivesContactSearch) {
 // same sliding pair alone: the same operations on the same numbers, so the same bits.
 TEST(World, SlipEnergyStaysWithItsContactWhenAnEarlierRowIsRetired) {
     auto run = [](bool with_pair_flying_apart, std::size_t& contacts_left) {
-        WorldSettings ws;
-        ws.local_damping = 0.0;
-        ws.timestep = 1e-7;
-        World world(ws);
-        LinearModel::Params lp;
-        lp.normal_stiffness = 1e6;
-        lp.shear_stiffness = 1e6;
-        lp.friction = 0.01;  // cap 0.01 N at 1 um overlap: sliding after ~100 steps of 1e-10 m
-        world.set_default_models(lp, lp);
+        World world = undamped_linear_world(0.01);  // cap 0.01 N at 1 um overlap: sliding after ~100 steps of 1e-10 m
         if (with_pair_flying_apart) {  // rows (0, 1): first in the table
             world.add_particle(-10e-3, 0.0, 1e-3, 2600.0);
             world.add_particle(-8.001e-3, 0.0, 1e-3, 2600.0);
