@@ -16,13 +16,14 @@
 #include "core/error.hpp"
 #include "core/excerpt.hpp"
 #include "core/interrupt.hpp"
+#include "record/build_commit.hpp"
 
 int main(int argc, char** argv) {
     using namespace creepdem;
     CLI::App app{"creepdem " CREEPDEM_VERSION
                  " - Distinct Element simulation of rock creep (Burger's Bonded Model, Xia et al. 2021)"};
     app.require_subcommand(1);
-    app.set_version_flag("--version", CREEPDEM_VERSION);
+    app.set_version_flag("--version", fmt::format("creepdem {} (commit {})", CREEPDEM_VERSION, build_commit()));
 
     cli::Action action;
     cli::register_analytic(app, action);

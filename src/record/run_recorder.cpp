@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "engine/crack.hpp"
+#include "record/build_commit.hpp"
 #include "io/json_summary.hpp"
 #include "io/seconds_clock.hpp"
 #include "record/world_snapshot.hpp"
@@ -18,6 +20,16 @@
 namespace creepdem {
 
 namespace {
+/// When the run finished, as UTC in ISO 8601 ("2026-12-25T01:07:33Z"): a kept result says when it was made.
+std::string utc_now_iso8601() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return text;
+}
+
 std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {
     a.insert(a.end(), b.begin(), b.end());
     return a;
@@ -172,6 +184,8 @@ void RunRecorder::finish(const World& world, const std::string& status, const nl
     const EnergyBalance e = world.energy();
     nlohmann::json s;
     s["creepdem_version"] = CREEPDEM_VERSION;
+    s["creepdem_commit"] = build_commit();  // the code that made these results
+    s["finished_utc"] = utc_now_iso8601();
     s["name"] = scenario_.name;
     s["status"] = status;
     if (!message.empty()) s["message"] = message;

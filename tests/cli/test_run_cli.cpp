@@ -2,6 +2,7 @@
 // and 1- and 2-thread runs of the same scenario give bit-identical results.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -40,6 +41,19 @@ fs::path scratch_dir(const std::string& name) {
     return d;
 }
 
+/// `git rev-parse --short=12 HEAD` of the source checkout, or "unknown" where it is not one.
+std::string git_head() {
+    const std::string cmd = "git -C " + std::string(CREEPDEM_SOURCE_DIR) + " rev-parse --short=12 HEAD 2>/dev/null";
+    std::string text;
+    if (FILE* p = ::popen(cmd.c_str(), "r")) {
+        char buffer[64];
+        while (std::fgets(buffer, sizeof buffer, p)) text += buffer;
+        if (::pclose(p) != 0) text.clear();
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+    return text.empty() ? "unknown" : text;
+}
+
 const std::string kExample = std::string(CREEPDEM_SOURCE_DIR) + "/examples/gravity_deposit.toml";
 
 TEST(RunCli, GravityDepositWritesHistorySummaryAndParaViewFiles) {
@@ -62,6 +76,9 @@ TEST(RunCli, GravityDepositWritesHistorySummaryAndParaViewFiles) {
               std::string::npos) << summary["results"]["warnings"];
     EXPECT_NE(r.err.find("warning: the settle stopped on max_steps"), std::string::npos) << r.err;
     EXPECT_EQ(summary["scenario"]["text"], slurp(kExample));
+    // The code that made the run (cmake/build_commit.cmake), against git's own answer for the checkout.
+    EXPECT_EQ(summary["creepdem_commit"].get<std::string>().substr(0, 12), git_head()) << summary["creepdem_commit"];
+    EXPECT_EQ(summary["finished_utc"].get<std::string>().size(), 20u) << summary["finished_utc"];  // 2026-12-25T01:07:33Z
     for (const char* f : {"particles.pvd", "contacts.pvd", "walls.pvd", "vtk/particles_000000.vtp", "vtk/particles_000001.vtp"}) {
         EXPECT_TRUE(fs::exists(out / f)) << f;
     }
