@@ -58,8 +58,11 @@ int main(int argc, char** argv) {
     try {
         return action ? action() : kExitOk;
     } catch (const Interrupted& e) {
-        std::fprintf(stderr, "creepdem: interrupted at step %llu; the state is saved (summary.json says how to continue)\n",
-                     e.step);
+        if (!e.message.empty())
+            std::fprintf(stderr, "creepdem: interrupted: %s\n", e.message.c_str());
+        else
+            std::fprintf(stderr, "creepdem: interrupted at step %llu; the state is saved (summary.json says how to continue)\n",
+                         e.step);
         return kExitInterrupted;
     } catch (const InputError& e) {
         std::fprintf(stderr, "creepdem: error: %s\n", e.what());

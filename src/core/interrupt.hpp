@@ -3,6 +3,8 @@
 // boundary, where it writes a checkpoint and its outputs so far; a second signal exits at once
 // (every output file is written atomically, so only complete files are left).
 
+#include <string>
+
 namespace creepdem {
 
 /// Exit code of a run stopped by a signal, after it saved its state: 128 + SIGINT (the shell's).
@@ -23,6 +25,8 @@ void unregister_child_process(int pid);
 /// Thrown at the step boundary where a run stopped on request, after its checkpoint and outputs.
 struct Interrupted {
     unsigned long long step = 0;  ///< the world's step count there
+    /// What was kept, when it is not "the state is saved" (a genesis stopped keeps nothing).
+    std::string message;
 };
 
 }  // namespace creepdem

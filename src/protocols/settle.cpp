@@ -35,7 +35,7 @@ int run_settle(const Scenario& scenario, World& world, const RecorderOptions& op
                 rec.snapshot(world);
                 rec.finish(world, "interrupted", {{"protocol", "settle"}, {"stop_reason", "interrupted"}},
                            fmt::format("stopped by a signal at step {} (a settle run keeps no checkpoint)", world.step_count()));
-                throw Interrupted{world.step_count()};
+                throw Interrupted{world.step_count(), {}};
             }
             world.step();
             const std::uint64_t n = world.step_count();

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "io/seconds_clock.hpp"
 #include "specimen/dense_packing.hpp"
 
@@ -19,6 +20,8 @@ namespace creepdem {
 namespace {
 
 
+constexpr const char* kGenesisInterrupted =
+    "during the specimen's genesis; no specimen was saved: run the same command again to make it from the start";
 constexpr std::uint64_t kCheckInterval = 50;        // cycles between two checks of the force ratio
 constexpr std::uint64_t kMaxEquilibriumCycles = 4000;
 constexpr int kMaxIsotropicIterations = 30;
@@ -46,6 +49,8 @@ double cycle_to_equilibrium(World& world, double tolerance, std::uint64_t& cycle
                             std::uint64_t max_cycles = kMaxEquilibriumCycles) {
     double ratio = std::numeric_limits<double>::infinity();
     for (std::uint64_t done = 0; done < max_cycles; done += kCheckInterval) {
+        // Ctrl-C: a half-made specimen is worth nothing, so stop at once and save none (docs/checkpoints.md).
+        if (interrupt_requested()) throw Interrupted{0, kGenesisInterrupted};
         world.run(kCheckInterval);
         cycles += kCheckInterval;
         ratio = world.unbalanced_force_ratio();

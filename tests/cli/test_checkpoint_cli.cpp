@@ -206,6 +206,25 @@ TEST(Checkpoints, SpoiltCheckpointsAreRefusedSayingWhy) {
 
 namespace {
 
+TEST(Checkpoints, AGenesisStopsOnSigintAndSavesNoSpecimen) {
+    // A 30 mm x 60 mm specimen (~3,700 grains: seconds of genesis), signalled as soon as its genesis
+    // begins. Before the genesis looked for signals it ran to the end, saved the specimen and only then
+    // stopped the test at step 0.
+    const creepdem::test::ScratchDir scratch("checkpoint");
+    const fs::path d = scratch.path();
+    std::string text = uniaxial();
+    text.replace(text.find("width = 0.01\nheight = 0.02"), 26, "width = 0.03\nheight = 0.06");
+    write(d / "big.toml", text);
+    const auto genesis_began = [&] { return slurp(d / "stderr.txt").find("specimen: genesis of") != std::string::npos; };
+    const Exit e = creepdem::test::run_child({"run", "big.toml", "--out", "out"}, d, SIGINT, 0.0, CREEPDEM_BINARY,
+                                            genesis_began);
+    ASSERT_EQ(e.code, 130) << e.err;
+    EXPECT_NE(e.err.find("interrupted: during the specimen's genesis; no specimen was saved"), std::string::npos) << e.err;
+    EXPECT_FALSE(fs::exists(d / "tiny.csv"));  // the scenario's specimen file
+    EXPECT_FALSE(fs::exists(d / "out" / "summary.json"));
+    EXPECT_FALSE(fs::exists(d / "out" / "checkpoint.bin"));
+}
+
 TEST(Checkpoints, SettleStopsOnSigintWithItsOutputs) {
     // Loose disks keep no checkpoint, but a signal still stops the run with complete outputs.
     const creepdem::test::ScratchDir scratch("checkpoint");

@@ -135,7 +135,7 @@ void LabTest::stop_here() {
                       {"resume", fmt::format("creepdem resume {}", dir)}},
                      fmt::format("stopped by a signal at step {}; the state is saved: continue with  creepdem resume {}",
                                  step, dir));
-    throw Interrupted{step};
+    throw Interrupted{step, {}};
 }
 
 RockGauges LabTest::sample() {
