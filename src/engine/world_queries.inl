@@ -20,8 +20,9 @@ std::size_t BasicWorld<Models>::active_contact_count() const {
     // bond views: a history row samples this every time.
     std::size_t count = 0;
     auto count_loaded = [&](auto, const auto& t) {
+        using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k)
-            if (t.state[k].fn != 0.0 || t.state[k].fs != 0.0) ++count;
+            if (normal_force_of<M>(t.state[k]) != 0.0 || shear_force_of<M>(t.state[k]) != 0.0) ++count;
     };
     for_each_table(ball_tables_, count_loaded);
     for_each_table(wall_tables_, count_loaded);
@@ -130,11 +131,12 @@ double BasicWorld<Models>::mean_contact_force() const {
     };
     ForceCount total;
     auto add = [&](auto, const auto& t) {
+        using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
         const auto& state = t.state;
         total += deterministic_sum<ForceCount>(state.size(), threads_, [&](std::size_t k) {
-            const auto& s = state[k];
-            if (s.fn == 0.0 && s.fs == 0.0) return ForceCount{};
-            return ForceCount{std::sqrt(s.fn * s.fn + s.fs * s.fs), 1.0};  // not hypot: slow
+            const double fn = normal_force_of<M>(state[k]), fs = shear_force_of<M>(state[k]);
+            if (fn == 0.0 && fs == 0.0) return ForceCount{};
+            return ForceCount{std::sqrt(fn * fn + fs * fs), 1.0};  // not hypot: slow
         });
     };
     for_each_table(ball_tables_, add);
@@ -164,9 +166,10 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
             const auto [i, j] = t.pair[k];
             const auto& s = t.state[k];
             const bool bond = shown == ContactsShown::loaded_and_bonds && M::persists(s);
-            if (s.fn == 0.0 && s.fs == 0.0 && !bond) continue;
+            const double fn = normal_force_of<M>(s), fs = shear_force_of<M>(s);
+            if (fn == 0.0 && fs == 0.0 && !bond) continue;
             const PairGeometry g = pair_geometry_hypot(p_.x[i], p_.y[i], p_.radius[i], p_.x[j], p_.y[j], p_.radius[j]);
-            ContactView v{i, j, false, model, g.nx, g.ny, g.overlap, s.fn, s.fs, p_.x[i] + g.arm1 * g.nx, p_.y[i] + g.arm1 * g.ny};
+            ContactView v{i, j, false, model, g.nx, g.ny, g.overlap, fn, fs, p_.x[i] + g.arm1 * g.nx, p_.y[i] + g.arm1 * g.ny};
             detail::describe_bond<M>(s, v);
             f(v);
         }
@@ -176,11 +179,12 @@ void BasicWorld<Models>::for_each_contact(const std::function<void(const Contact
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto [i, wi] = t.pair[k];
             const auto& s = t.state[k];
-            if (s.fn == 0.0 && s.fs == 0.0) continue;
+            const double fn = normal_force_of<M>(s), fs = shear_force_of<M>(s);
+            if (fn == 0.0 && fs == 0.0) continue;
             const Wall& w = walls_[wi];
             const Vec2 q = closest_point_on_segment(w.p0, w.p1, Vec2{p_.x[i], p_.y[i]});
             const WallGeometry g = wall_geometry(p_.x[i], p_.y[i], p_.radius[i], q.x, q.y);
-            ContactView v{i, wi, true, model, g.nx, g.ny, g.overlap, s.fn, s.fs, q.x, q.y};
+            ContactView v{i, wi, true, model, g.nx, g.ny, g.overlap, fn, fs, q.x, q.y};
             detail::describe_bond<M>(s, v);
             f(v);
         }
@@ -194,7 +198,7 @@ double BasicWorld<Models>::affine_p_wave_modulus(double volume) const {
         using M = typename std::remove_cvref_t<decltype(t)>::ModelType;
         for (std::size_t k = 0; k < t.size(); ++k) {
             const auto& s = t.state[k];
-            if (s.fn == 0.0 && s.fs == 0.0 && !M::persists(s)) continue;
+            if (normal_force_of<M>(s) == 0.0 && shear_force_of<M>(s) == 0.0 && !M::persists(s)) continue;
             const auto [i, j] = t.pair[k];
             const double dx = p_.x[j] - p_.x[i], dy = p_.y[j] - p_.y[i];
             const double l2 = dx * dx + dy * dy;
@@ -213,7 +217,7 @@ double BasicWorld<Models>::wall_stiffness(std::uint32_t wall, WallContacts which
     for_each_table(wall_tables_, [&](auto, const auto& t) {
         using M = typename std::remove_reference_t<decltype(t)>::ModelType;
         for (std::size_t c = 0; c < t.size(); ++c)
-            if (t.pair[c].j == wall && (which == WallContacts::all || t.state[c].fn != 0.0))
+            if (t.pair[c].j == wall && (which == WallContacts::all || normal_force_of<M>(t.state[c]) != 0.0))
                 k += M::translational_stiffness(t.state[c]);
     });
     return k;

@@ -165,7 +165,7 @@ std::size_t BasicWorld<Models>::install_bonds(const Spec& bond, double gap_toler
                         continue;
                     }
                     BState s = B::create_bonded(params, g, p_.id[i], p_.id[j]);
-                    if constexpr (requires { s.linear.fs = t.state[k].fs; }) s.linear.fs = t.state[k].fs;
+                    if constexpr (requires { s.linear.fs; }) s.linear.fs = shear_force_of<M>(t.state[k]);
                     retired_dissipation_ += dissipated_energy_of<M>(t.state[k], t.cold[k]);
                     retired_fracture_ += fracture_energy_of<M>(t.state[k], t.cold[k]);
                     ++installed;

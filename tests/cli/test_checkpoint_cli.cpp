@@ -156,9 +156,12 @@ TEST(Checkpoints, PhysicalTimeUniaxialInterruptedAndResumedGivesTheSameResults) 
     interrupt_and_resume(uniaxial_physical_time(), "physical-time uniaxial");
 }
 
-// A checkpoint to spoil: the uniaxial run stopped at once.
+// A checkpoint to spoil: the uniaxial run stopped at once (on the specimen made first: a signal in the
+// genesis would stop it with nothing saved).
 fs::path stopped_run(const fs::path& d) {
     write(d / "scenario.toml", uniaxial());
+    const Exit made = creepdem({"run", "scenario.toml", "--out", "first", "--quiet", "--no-pictures", "--max-steps", "1"}, d);
+    EXPECT_EQ(made.code, 0) << made.err;
     const Exit e = creepdem({"run", "scenario.toml", "--out", "run", "--quiet", "--no-pictures"}, d, SIGINT, 0.3);
     EXPECT_EQ(e.code, 130) << e.err;
     return d / "run";

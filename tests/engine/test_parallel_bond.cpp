@@ -132,7 +132,7 @@ TEST(ParallelBondModel, TensionBreaksAtTheFirstStepWithSigmaAtLeastSigmaC) {
     EXPECT_DOUBLE_EQ(r.length, 2.0 * 0.4e-3);
     // The bond is gone in the same step, with its energy booked as fracture energy.
     EXPECT_EQ(s.bond_fn, 0.0);
-    EXPECT_EQ(s.fn, 0.0);
+    EXPECT_EQ(PB::normal_force(s), 0.0);
     EXPECT_NEAR(fracture_energy(s), std::pow(r.stress * s.area, 2) / (2 * s.kn_area), 1e-9 * fracture_energy(s));
     EXPECT_DOUBLE_EQ(dissipated_energy(s), fracture_energy(s));
 }
@@ -212,7 +212,7 @@ TEST(ParallelBondModel, FailureRatioReachesOneAtTheBreakingStepAndForceBreakLogs
     EXPECT_EQ(r.type, CrackType::Tension);
     EXPECT_DOUBLE_EQ(r.strength, p.tensile_strength);
     EXPECT_EQ(held.bond_fn, 0.0);
-    EXPECT_EQ(held.fn, held.linear.fn);
+    EXPECT_EQ(PB::normal_force(held), held.linear.fn);
     EXPECT_EQ(PB::failure_ratio(held), -std::numeric_limits<double>::infinity());
     // In shear at zero normal stress the ratio is tau/c, and force_break logs a shear crack.
     auto sh = bonded(table7(), pair_geometry(0.4e-3, 0.4e-3), 1, 2);

@@ -88,7 +88,7 @@ TEST(ParallelBondWorld, PulledApartItBreaksInTensionWhenSigmaReachesSigmaC) {
     for (; k < 2000 && pair.world.cracks().empty(); ++k) {
         if (k == 1000) {  // after 1000 steps, still bonded: tension -1000 df, no linear force (gap > 0)
             EXPECT_TRUE(pair.bond().bonded);
-            EXPECT_NEAR(pair.bond().fn, -1000 * df, 1e-9 * 1000 * df);
+            EXPECT_NEAR(PB::normal_force(pair.bond()), -1000 * df, 1e-9 * 1000 * df);
             EXPECT_NEAR(pair.world.energy().strain, std::pow(1000 * df, 2) / (2 * s0.kn_area),
                         1e-8 * pair.world.energy().strain);
         }
@@ -116,7 +116,7 @@ TEST(ParallelBondWorld, PulledApartItBreaksInTensionWhenSigmaReachesSigmaC) {
     // After the break: linear frictional, no tension, and no longer kept beyond the search range.
     for (int n = 0; n < 10; ++n, ++k) pair.step(kAtRest, {2 * kR + (k + 1) * v * kDt, 0, v, 0, 0});
     EXPECT_FALSE(pair.bond().bonded);
-    EXPECT_EQ(pair.bond().fn, 0.0);
+    EXPECT_EQ(PB::normal_force(pair.bond()), 0.0);
     EXPECT_EQ(pair.world.cracks().size(), 1u);  // reported once
     pair.world.particles().x[pair.b2] = 3 * kR;  // far beyond the skin
     pair.world.invalidate_contacts();
@@ -160,9 +160,9 @@ TEST(ParallelBondWorld, ShearedUnderNormalLoadItBreaksInShearAtCPlusSigmaNTanPhi
     for (int n = 0; n < 20; ++n, ++k) pair.step(kAtRest, circle(k));
     const PB::State& s = pair.bond();
     EXPECT_FALSE(s.bonded);
-    EXPECT_GT(s.fn, 0.0);
-    EXPECT_EQ(s.fn, s.linear.fn);
-    EXPECT_NEAR(s.fs, -0.5 * s.fn, 1e-12 * s.fn);  // opposes the +t sliding of body 2
+    EXPECT_GT(PB::normal_force(s), 0.0);
+    EXPECT_EQ(PB::normal_force(s), s.linear.fn);
+    EXPECT_NEAR(PB::shear_force(s), -0.5 * s.linear.fn, 1e-12 * s.linear.fn);  // opposes the +t sliding of body 2
 }
 
 TEST(ParallelBondWorld, BentByAMomentItBreaksWhenBetaMRbarOverIReachesSigmaC) {
@@ -219,14 +219,14 @@ TEST(ParallelBondWorld, UnbrokenStiffnessesMatchTheClosedForms) {
     // Shear at an overlap of delta (round body 1 at constant distance): fs / us = -(ks + ks_bar A).
     normal_steps(200, v);
     const double d = 2 * kR - u, vs = 1e-8 / (100 * kDt);
-    const double fs0 = pair.bond().fs;
+    const double fs0 = PB::shear_force(pair.bond());
     double a = 0.0;
     for (int k = 0; k < 100; ++k) {
         a += vs * kDt / d;
         pair.step(kAtRest, {d * std::cos(a), d * std::sin(a), -vs * std::sin(a), vs * std::cos(a), 0});
     }
     const double us = 100 * vs * kDt;
-    EXPECT_NEAR((pair.bond().fs - fs0) / us, -(s0.linear.ks + s0.ks_area), 1e-9 * s0.ks_area);
+    EXPECT_NEAR((PB::shear_force(pair.bond()) - fs0) / us, -(s0.linear.ks + s0.ks_area), 1e-9 * s0.ks_area);
     // Bending, in place: M / dtheta = -kn_bar I.
     const double m0 = pair.bond().bond_moment, w = 1e-6 / (100 * kDt);
     for (int k = 0; k < 100; ++k) pair.step({0, 0, 0, 0, -w}, {d * std::cos(a), d * std::sin(a), 0, 0, w});

@@ -46,9 +46,24 @@ concept ContactModel = requires(TableReader& table, const typename M::Params& p,
         || requires { { M::dissipated_energy(cs, cc) } -> std::convertible_to<double>; };
     requires requires { { M::friction_energy(cs) } -> std::convertible_to<double>; }
         || requires { { M::friction_energy(cs, cc) } -> std::convertible_to<double>; };
-    { cs.fn } -> std::convertible_to<double>;                         // last forces: outputs, pictures
-    { cs.fs } -> std::convertible_to<double>;
+    // Last forces (outputs, pictures): members fn, fs, or M::normal_force(s), M::shear_force(s) where
+    // a model adds them up from its parts instead of keeping a copy in the hot state.
+    requires requires { { M::normal_force(cs) } -> std::convertible_to<double>; } || requires { { cs.fn } -> std::convertible_to<double>; };
+    requires requires { { M::shear_force(cs) } -> std::convertible_to<double>; } || requires { { cs.fs } -> std::convertible_to<double>; };
 };
+
+/// The normal force of the last update, compression > 0 [N] (M::normal_force where a model has it).
+template <class M>
+inline double normal_force_of(const typename M::State& s) {
+    if constexpr (requires { M::normal_force(s); }) return M::normal_force(s);
+    else return s.fn;
+}
+/// The shear force on body 2 along +t of the last update [N] (M::shear_force where a model has it).
+template <class M>
+inline double shear_force_of(const typename M::State& s) {
+    if constexpr (requires { M::shear_force(s); }) return M::shear_force(s);
+    else return s.fs;
+}
 
 /// The kernel of model M on one contact, its cold part passed where the model has one.
 template <class M>

@@ -66,12 +66,10 @@ struct ParallelBondModel {
         std::uint64_t strength_seed = 0;      ///< seed of the per-contact strength draws [-]
     };
 
-    /// Per-contact constants and history, read every step (the hot part, 184 bytes; it was 248 before
-    /// the fields of Cold left the stream).
+    /// Per-contact constants and history, read every step (the hot part, 168 bytes; it was 248 before
+    /// the fields of Cold left the stream, 184 before the totals fn, fs went: normal_force, shear_force).
     struct State {
         LinearModel::State linear;    ///< the frictional part (its own force and energies)
-        double fn = 0.0;              ///< total normal force, linear + bond, compression > 0 [N]
-        double fs = 0.0;              ///< total shear force on body 2 along +t [N]
         double bond_fn = 0.0;         ///< F_bar_n, compression > 0 [N]
         double bond_fs = 0.0;         ///< F_bar_s on body 2 along +t [N]
         double bond_moment = 0.0;     ///< M_bar on body 2 [N m]
@@ -109,8 +107,8 @@ struct ParallelBondModel {
     static std::array<StateField<State, Cold>, 11> state_fields() {
         using F = StateField<State, Cold>;
         return {{
-            F{"fn", "N", [](const State& s, const Cold&) { return s.fn; }},
-            F{"fs", "N", [](const State& s, const Cold&) { return s.fs; }},
+            F{"fn", "N", [](const State& s, const Cold&) { return normal_force(s); }},
+            F{"fs", "N", [](const State& s, const Cold&) { return shear_force(s); }},
             F{"bonded", "-", [](const State& s, const Cold&) { return s.bonded ? 1.0 : 0.0; }},
             F{"bond_fn", "N", [](const State& s, const Cold&) { return s.bond_fn; }},
             F{"bond_fs", "N", [](const State& s, const Cold&) { return s.bond_fs; }},
@@ -138,6 +136,11 @@ struct ParallelBondModel {
     static void end_creep_step(const State& s, Cold& c) { LinearModel::end_creep_step(s.linear, c.linear); }
 
     static bool persists(const State& s) { return s.bonded; }  ///< bonds are kept beyond the search range
+    /// Total normal force of the last update, linear part + bond, compression > 0 [N]: the sum the
+    /// kernel returns (the same addition, so the same bits), not kept in the hot state.
+    static double normal_force(const State& s) { return s.linear.fn + s.bond_fn; }
+    /// Total shear force on body 2 along +t of the last update [N].
+    static double shear_force(const State& s) { return s.linear.fs + s.bond_fs; }
     static double translational_stiffness(const State& s) {
         return LinearModel::translational_stiffness(s.linear) + (s.bonded ? s.kn_area + s.ks_area : 0.0);
     }
@@ -201,8 +204,6 @@ struct ParallelBondModel {
         c.failure.record(nearer_failure_mode(tensile_stress(s), s.tensile_strength, shear_stress(s), shear_strength(s)),
                          normal_stress(s), s.pending_crack);
         release_bond(s, c);
-        s.fn = s.linear.fn;
-        s.fs = s.linear.fs;
     }
     /// The bond's force and moment go, its strain energy is booked as fracture energy.
     static void release_bond(State& s, Cold& c) {
@@ -233,9 +234,7 @@ inline ContactForce ParallelBondModel::update(State& s, Cold& c, const ContactKi
             }
         }
     }
-    s.fn = lin.fn + s.bond_fn;
-    s.fs = lin.fs + s.bond_fs;
-    return {s.fn, s.fs, s.bond_moment};
+    return {lin.fn + s.bond_fn, lin.fs + s.bond_fs, s.bond_moment};  // = normal_force(s), shear_force(s)
 }
 
 }  // namespace creepdem
