@@ -257,6 +257,11 @@ void run_points_locally(const std::vector<const PreparedPoint*>& todo, const Swe
             PointOutcome o = outcome_of(*r.point, status, now_s() - r.start);
             report(def, options, *r.point, o);
             outcomes[r.point->point.index - 1] = std::move(o);
+            // The table so far, after every point: a sweep of hours shows where it is, and a lost
+            // machine (SIGKILL, no final write) leaves the finished points in it. Points under way: "running".
+            std::vector<PointOutcome> so_far = outcomes;
+            for (const auto& [pid, rr] : running) so_far[rr.point->point.index - 1].status = "running";
+            write_file_atomically(options.out / "sweep.csv", sweep_csv(def, so_far));
             continue;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -96,4 +96,21 @@ TEST(SweepCli, InterruptedSweepFinishesOnlyTheMissingPoints) {
     }
 }
 
+TEST(SweepCli, TheTableIsWrittenAfterEveryPoint) {
+    // One point at a time, stopped as soon as sweep.csv exists: it is written once point 1 has finished,
+    // so the sweep stops in point 2 and point 3 never runs. Before, the table was written only at the
+    // sweep's end, so no signal came and all three points ran.
+    const creepdem::test::ScratchDir scratch("sweep");
+    const fs::path d = scratch.path();
+    fs::copy_file(kExamples / "ucs_tiny.toml", d / "ucs_tiny.toml");
+    std::ofstream(d / "sweep.toml") << "base = \"ucs_tiny.toml\"\nseeds = [1, 2, 3]\nresults = [\"ucs_Pa\"]\n";
+    const fs::path table = d / "out" / "sweep.csv";
+    const auto stopped = run_child({"sweep", "sweep.toml", "--out", "out", "--jobs", "1"}, d, SIGINT, 0.0, CREEPDEM_BINARY,
+                                   [&] { return fs::exists(table); });
+    ASSERT_EQ(stopped.code, 130) << stopped.err;
+    const std::string final_table = slurp(table);
+    EXPECT_NE(final_table.find("\n1,1,completed,"), std::string::npos) << final_table;
+    EXPECT_NE(final_table.find("\n3,3,not_run,"), std::string::npos) << final_table;
+}
+
 }  // namespace
