@@ -294,11 +294,20 @@ STUDIES = [  # (name for reproduce-paper.sh, what it is, recorded run folders, h
 ]
 out("| study | what | runs recorded | made by |")
 out("|---|---|---|---|")
+incomplete_studies = 0
 for name, what, dirs, total in STUDIES:
     have = [d for d in dirs if (pathlib.Path(d) / "summary.json").exists()]
-    count = f"{len(have)} of {total}" if total else "none"
+    count = f"{len(have)} of {total}" if total else "none yet"
+    incomplete_studies += len(have) < total or not total
     out(f"| `{name}` | {what} | {count} | {made_by(have) if have else '–'} |")
 out("")
+if incomplete_studies:
+    # The store began on 2026-12-25; the last report written from one machine's output folder before it
+    # holds the figures of the studies not recorded yet, made by the code of 2026-12-17/18.
+    out("Rows of studies not recorded yet say so. Their figures from the runs of 2026-12-17/18, made before the")
+    out("results were kept (some by code that later changes moved), are in the last report written before:")
+    out("`git show 2a43aa6:docs/paper-reproduction.md`.")
+    out("")
 
 default_key = (0.485e-3, "either", 1.45e9)
 paper_key = (0.45e-3, "either", 1.45e9)

@@ -35,7 +35,9 @@ SWEEPS = ["creep_group_study", "creep_group_paper_size", "lab_rate_seeds_fast", 
 TESTS = ["ucs_intact", "ucs_flaw15", "ucs_flaw45", "ucs_flaw80"]
 LAWS = ["pfc", "tension_cutoff", "as_printed"]
 # The single runs: their folder under OUT and the derived files the report reads from each.
-RUNS = {f"shear_law_study/{law}/{test}": ["cracks_to_peak.csv"] for law in LAWS for test in TESTS}
+# (The pre-peak crack statistics of Fig. 10 are the default law's, of the flawed tests.)
+RUNS = {f"shear_law_study/{law}/{test}": ["cracks_to_peak.csv"] if law == "pfc" and test != "ucs_intact" else []
+        for law in LAWS for test in TESTS}
 RUNS.update({f"lab_rate_study/{rate}/{test}": [] for rate in ("fast", "lab") for test in TESTS})
 RUNS["lab_rate_study/control/ucs_intact"] = []
 RUNS["creep_physical_time"] = ["strain_time.csv", "crack_pattern/crack_pattern.json"]
@@ -115,6 +117,38 @@ def read_sweep_csv(path):
         return reader.fieldnames, {int(r["point"]): r for r in reader}
 
 
+def result_at(results, key):
+    """The value at a dotted path of a run's results ("stages.0.creep_strain"), as the sweep's table has it."""
+    v = results
+    for part in key.split("."):
+        if isinstance(v, list) and part.isdigit() and int(part) < len(v):
+            v = v[int(part)]
+        elif isinstance(v, dict) and part in v:
+            v = v[part]
+        else:
+            return ""
+    if v is None:
+        return ""
+    return ("true" if v else "false") if isinstance(v, bool) else (v if isinstance(v, str) else json.dumps(v))
+
+
+def finished_row(row, point_dir, fields):
+    """A point that finished after the table was last written (a sweep killed, or still running): its row
+    from its own summary.json; the row as it is otherwise."""
+    if row["status"] in ("completed", "failed") or (point_dir / "checkpoint.bin").exists():
+        return row
+    status = status_of(point_dir)
+    if status not in ("completed", "failed"):
+        return row
+    s = json.loads((point_dir / "summary.json").read_text())
+    first_result = fields.index("status") + 1
+    new = dict(row, status=status)
+    for key in fields[first_result:-1]:  # the results, between status and reason
+        new[key] = result_at(s.get("results", {}), key)
+    new["reason"] = s.get("message", "") if status == "failed" else ""
+    return new
+
+
 def record_sweep(src, dst):
     fields, rows = read_sweep_csv(src / "sweep.csv")
     if fields is None:
@@ -123,6 +157,7 @@ def record_sweep(src, dst):
     merged, recorded = {}, 0
     for point, row in rows.items():
         folder = f"point_{point:04d}"
+        row = finished_row(row, src / folder, fields)
         finished = row["status"] in ("completed", "failed") and (src / folder / "summary.json").exists()
         if finished:
             put(dst / folder / "summary.json", (src / folder / "summary.json").read_bytes())
