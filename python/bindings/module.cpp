@@ -1,6 +1,7 @@
 #include "bindings.hpp"
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace creepdem::python {
 
@@ -36,4 +37,6 @@ PYBIND11_MODULE(_creepdem, m) {
     bind_lab_test(m);
     bind_analytic(m);
     bind_lab_fit(m);
+    // Ctrl-C in a genesis (obtain_specimen) raises KeyboardInterrupt, as in a run (docs/python.md).
+    creepdem::set_host_interrupt_poll(check_python_signals);
 }

@@ -37,6 +37,16 @@ void install_interrupt_handlers() {
 
 bool interrupt_requested() { return g_requests.load(std::memory_order_relaxed) > 0; }
 
+namespace {
+std::atomic<void (*)()> g_host_poll{nullptr};
+}  // namespace
+
+void set_host_interrupt_poll(void (*poll)()) { g_host_poll.store(poll); }
+
+void poll_host_interrupt() {
+    if (void (*poll)() = g_host_poll.load(std::memory_order_relaxed)) poll();
+}
+
 void register_child_process(int pid) {
     for (auto& slot : g_children) {
         int free = 0;

@@ -15,6 +15,12 @@ void install_interrupt_handlers();
 /// Whether a stop was asked for (by a signal).
 [[nodiscard]] bool interrupt_requested();
 
+/// A host program's own look for a stop (the Python module: Ctrl-C, raised as KeyboardInterrupt), for
+/// long set-up work that has no step boundary of a test to stop at (a genesis). It may throw. Set once.
+void set_host_interrupt_poll(void (*poll)());
+/// Calls the host's poll, if one is set (genesis, every 50 of its cycles).
+void poll_host_interrupt();
+
 /// A child process leading its own process group (a sweep's point) that the second signal must stop
 /// too: the handler then kills its group (SIGKILL) before it exits, so no child outlives the program
 /// (files are written atomically, so the child leaves only complete ones). Up to 64 at a time; more are

@@ -51,6 +51,7 @@ double cycle_to_equilibrium(World& world, double tolerance, std::uint64_t& cycle
     for (std::uint64_t done = 0; done < max_cycles; done += kCheckInterval) {
         // Ctrl-C: a half-made specimen is worth nothing, so stop at once and save none (docs/checkpoints.md).
         if (interrupt_requested()) throw Interrupted{0, kGenesisInterrupted};
+        poll_host_interrupt();  // Python: KeyboardInterrupt
         world.run(kCheckInterval);
         cycles += kCheckInterval;
         ratio = world.unbalanced_force_ratio();

@@ -100,3 +100,38 @@ def test_sigint_stops_run_at_a_step_boundary_and_the_world_goes_on(tmp_path):
     assert words[0] == "interrupted", out
     assert int(words[1]) > 0
     assert int(words[2]) == 5
+
+
+GENESIS_SCRIPT = textwrap.dedent("""
+    import pathlib, sys
+    sys.path.insert(0, sys.argv[1])
+    sys.path.insert(0, sys.argv[2])
+    import creepdem
+    from conftest import tiny_rock
+    out = pathlib.Path(sys.argv[3])
+    rock = tiny_rock(out / "big.csv")
+    rock["specimen"]["genesis"].update(width=0.03, height=0.06)  # ~3,700 grains: seconds of genesis
+    sc = creepdem.scenario_from_dict(rock)
+    print("started", flush=True)
+    try:
+        creepdem.obtain_specimen(sc)
+        print("not interrupted", flush=True)
+    except KeyboardInterrupt:
+        print(f"interrupted {(out / 'big.csv').exists()}", flush=True)
+""")
+
+
+def test_sigint_stops_a_genesis_with_keyboard_interrupt_and_saves_no_specimen(tmp_path):
+    # Without the genesis looking for it, Python sees Ctrl-C only after obtain_specimen returns:
+    # the specimen is made and saved first ("not interrupted", or "interrupted True").
+    script = tmp_path / "long_genesis.py"
+    script.write_text(GENESIS_SCRIPT)
+    here = str(pathlib.Path(__file__).resolve().parent)
+    child = subprocess.Popen([sys.executable, str(script), package_dir(), here, str(tmp_path)], stdout=subprocess.PIPE,
+                             text=True)
+    assert child.stdout.readline().strip() == "started"
+    time.sleep(0.5)
+    child.send_signal(signal.SIGINT)
+    out, _ = child.communicate(timeout=120)
+    assert child.returncode == 0
+    assert out.split() == ["interrupted", "False"], out
