@@ -230,7 +230,12 @@ def creep_group_line(key, rows, sweep_dir):
     done = [r for r in rows if r["status"] == "completed"]
     failures = [failure_of(r, sweep_dir) for r in done if r["failed"] == "true"]
     reading = "E3 split (0.725 + 0.725 GPa)" if e_bond < 1.0e9 else "E3 each (1.45 GPa)"
-    creep = [pct([cell(r, f"stages.{k}.creep_strain") for r in done]) for k in range(4)]
+    # A stage's creep counts for the seeds that held it: not for one that collapsed on its load step
+    # (its creep strain there is 0 by construction, not a measurement).
+    failed_on_load = {r["point"]: failure_of(r, sweep_dir) for r in done if r["failed"] == "true"}
+    failed_on_load = {p: st for p, (st, _, load) in failed_on_load.items() if load}
+    creep = [pct([cell(r, f"stages.{k}.creep_strain") for r in done if failed_on_load.get(r["point"]) != k + 1])
+             for k in range(4)]
     stage_text = ", ".join(f"{st}{'L' if load else ''}" for st, _, load in sorted(failures)) or ("none" if done else "–")
     by_creep = [h for _, h, load in failures if not load]
     missing = {}
@@ -574,7 +579,8 @@ out("The 5 × 24 h creep test at 2, 4, 6, 8, 10 MPa on the small BBM specimen (2
 out("grains) in physical time (`examples/sweeps/creep_group_study.toml`, base")
 out("`examples/sweeps/creep_small_physical_time.toml`), five seeds per row (each seed is another")
 out("specimen). Creep strain = strain at the end of the stage minus its instantaneous strain, mean ± sd")
-out("over the seeds that reached the stage. Failure stages: one entry per failed seed, \"L\" when it failed")
+out("over the seeds that held the stage (not over one that collapsed on its load step). Failure stages: one")
+out("entry per failed seed, \"L\" when it failed")
 out(f"on the load step (within the first {LOAD_STEP_FRACTION:.0%} of the stage) rather than by creep during it.")
 out("The paper's outcome (Fig. 7a) is a creep failure during stage 5 (10 MPa), none before.")
 out("")
