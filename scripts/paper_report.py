@@ -212,7 +212,12 @@ for row in paper_size_rows:
     paper_size_groups.setdefault(group_key(row), []).append(row)
 
 
-LOAD_STEP_FRACTION = 0.01  # a failure within the first 1 % of its stage is a failure on the load step
+# A failure on the load step is one in the load change itself: in physical time the change is a solve at
+# time 0 of the stage, and any failure after it is a failure by creep, however early (until 2026-12-25 the
+# first 1 % of the stage counted as the load step; it labelled a collapse 0.21 h into the 10 MPa stage,
+# after 4 % of creep, as one).
+def on_load_step(time_in_stage_s):
+    return time_in_stage_s <= 0.0
 
 
 def failure_of(row, sweep_dir):
@@ -221,8 +226,7 @@ def failure_of(row, sweep_dir):
     f = r["failure"]
     stage = int(f["stage"])
     in_stage = f.get("time_in_stage_s", 0.0)
-    duration = r["stages"][stage - 1]["duration_s"]
-    return stage, in_stage / 3600.0, in_stage < LOAD_STEP_FRACTION * duration
+    return stage, in_stage / 3600.0, on_load_step(in_stage)
 
 
 def creep_group_line(key, rows, sweep_dir):
@@ -237,6 +241,8 @@ def creep_group_line(key, rows, sweep_dir):
     creep = [pct([cell(r, f"stages.{k}.creep_strain") for r in done if failed_on_load.get(r["point"]) != k + 1])
              for k in range(4)]
     stage_text = ", ".join(f"{st}{'L' if load else ''}" for st, _, load in sorted(failures)) or ("none" if done else "–")
+    if failures and len(failures) < len(done):
+        stage_text += f"; {len(done) - len(failures)} without failure"
     by_creep = [h for _, h, load in failures if not load]
     missing = {}
     for r in rows:
@@ -393,7 +399,7 @@ if paper_creep:
             + "; creep strain " + ", ".join(f"{100 * s['creep_strain']:.4f} %" for s in paper_creep["stages"][:4])
             + " at 2–8 MPa; cracks per stage " + ", ".join(str(s["cracks_formed"]) for s in paper_creep["stages"]))
     by_creep_in_5 = bool(f) and stage == 5 and (
-        f.get("time_in_stage_s", 0.0) >= LOAD_STEP_FRACTION * paper_creep["stages"][stage - 1]["duration_s"])
+        not on_load_step(f.get("time_in_stage_s", 0.0)))
     claim("— at the paper's size, calibrated split", text, "yes" if by_creep_in_5 else "no", EXAMPLE)
 else:
     missing_claim("— at the paper's size, calibrated split", "creep_physical_time", EXAMPLE)
@@ -581,7 +587,7 @@ out("`examples/sweeps/creep_small_physical_time.toml`), five seeds per row (each
 out("specimen). Creep strain = strain at the end of the stage minus its instantaneous strain, mean ± sd")
 out("over the seeds that held the stage (not over one that collapsed on its load step). Failure stages: one")
 out("entry per failed seed, \"L\" when it failed")
-out(f"on the load step (within the first {LOAD_STEP_FRACTION:.0%} of the stage) rather than by creep during it.")
+out("in the load change itself (the load solve at the stage's start) rather than by creep during it.")
 out("The paper's outcome (Fig. 7a) is a creep failure during stage 5 (10 MPa), none before.")
 out("")
 TABLE_HEAD = ("| group radius | rule | Table 7's E3 | runs | failure stages | hours into the stage (creep failures) | "

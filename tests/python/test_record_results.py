@@ -116,7 +116,7 @@ def test_single_runs_are_kept_only_when_completed_with_the_files_the_report_read
 def test_the_report_names_what_is_recorded_and_the_commit_that_made_it(tmp_path):
     store, report = tmp_path / "store", tmp_path / "report.md"
     # Two paper-size points of the paper's split, one of the calibrated split: creep strains 0.4 and 0.6 %
-    # at 2 MPa, both failing on the 4 MPa load step.
+    # at 2 MPa, both failing in the 4 MPa stage.
     stages = [{"duration_s": 86400.0}] * 5
     folder = store / "creep_group_paper_size"
     folder.mkdir(parents=True)
@@ -127,16 +127,17 @@ def test_the_report_names_what_is_recorded_and_the_commit_that_made_it(tmp_path)
         w.writerow([1, 1, "completed", 0.45e-3, "either", 1.45e9, "true", 0.004])
         w.writerow([2, 2, "completed", 0.45e-3, "either", 1.45e9, "true", 0.006])
         w.writerow([3, 1, "not_run", 0.485e-3, "either", 1.45e9, "", ""])
-    for n, commit in ((1, "aaaaaaaaaaaa"), (2, "bbbbbbbbbbbb")):
+    # Seed 1 collapses in the 4 MPa load change itself (time 0 of the stage), seed 2 by creep half an hour later.
+    for n, commit, when in ((1, "aaaaaaaaaaaa", 0.0), (2, "bbbbbbbbbbbb", 1800.0)):
         write_run(folder / f"point_{n:04d}", "completed",
-                  {"failure": {"stage": 2, "time_in_stage_s": 10.0}, "stages": stages}, commit=commit,
+                  {"failure": {"stage": 2, "time_in_stage_s": when}, "stages": stages}, commit=commit,
                   finished=f"2026-12-2{n + 3}T02:00:00Z")
     subprocess.run([sys.executable, str(SCRIPTS / "paper_report.py"), str(store), str(report)], check=True,
                    capture_output=True)
     text = report.read_text()
     assert "| `creep_group_paper_size` | the creep group on the paper's specimen, 5 seeds per row | 2 of 3 | " \
            "creepdem `aaaaaaaaaaaa`, `bbbbbbbbbbbb`, finished 2026-12-24 to 2026-12-25 |" in text
-    assert "| 0.45 mm | either | E3 each (1.45 GPa) | 2/2 | 2L, 2L | – | 0.5 ± 0.14 |" in text
+    assert "| 0.45 mm | either | E3 each (1.45 GPa) | 2/2 | 2L, 2 | 0.5 | 0.5 ± 0.14 |" in text
     assert "| — at the paper's size, the paper's 0.45 mm split | 0 of 2 seeds fail by creep during the 10 MPa stage | no |" in text
     assert "| — at the paper's size, calibrated split, other specimens | not run | not run |" in text
     assert "not recorded yet (`scripts/reproduce-paper.sh shear_law_study`)" in text
