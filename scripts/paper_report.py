@@ -13,7 +13,6 @@ import datetime
 import json
 import math
 import pathlib
-import platform
 import statistics
 import subprocess
 import sys
@@ -155,10 +154,7 @@ def pre_peak_near_tips(law, test):
     the first five cracks to the nearest tip [m]."""
     run = OUT / "shear_law_study" / law / test
     tips, area = flaw_tips(run)
-    r = laws[law][test]
-    peak = next(s for s in r["crack_pattern"]["counts_by_stage"] if s["stage"] == "peak")
-    n_peak = peak["tension"] + peak["shear"]
-    rows = list(csv.DictReader(open(run / "cracks_to_peak.csv")))[:n_peak]
+    rows = list(csv.DictReader(open(run / "cracks_to_peak.csv")))  # the record keeps them up to the peak
     dist = [min(math.hypot(float(c["x"]) - x, float(c["y"]) - y) for x, y in tips) for c in rows]
     near = sum(1 for d in dist if d <= NEAR_TIP) / max(1, len(dist))
     return near, len(tips) * math.pi * NEAR_TIP ** 2 / area, statistics.median(dist[:5]) if dist else float("nan")
@@ -232,12 +228,12 @@ def failure_of(row, sweep_dir):
 def creep_group_line(key, rows, sweep_dir):
     radius, rule, e_bond = key
     done = [r for r in rows if r["status"] == "completed"]
-    failures = [failure_of(r, sweep_dir) for r in done if r["failed"] == "true"]
+    failure_by_point = {r["point"]: failure_of(r, sweep_dir) for r in done if r["failed"] == "true"}
+    failures = list(failure_by_point.values())
     reading = "E3 split (0.725 + 0.725 GPa)" if e_bond < 1.0e9 else "E3 each (1.45 GPa)"
     # A stage's creep counts for the seeds that held it: not for one that collapsed on its load step
     # (its creep strain there is 0 by construction, not a measurement).
-    failed_on_load = {r["point"]: failure_of(r, sweep_dir) for r in done if r["failed"] == "true"}
-    failed_on_load = {p: st for p, (st, _, load) in failed_on_load.items() if load}
+    failed_on_load = {p: st for p, (st, _, load) in failure_by_point.items() if load}
     creep = [pct([cell(r, f"stages.{k}.creep_strain") for r in done if failed_on_load.get(r["point"]) != k + 1])
              for k in range(4)]
     stage_text = ", ".join(f"{st}{'L' if load else ''}" for st, _, load in sorted(failures)) or ("none" if done else "–")

@@ -6,7 +6,7 @@ scratch of the machine that ran them) are not kept, so a report made from them c
 one machine ran in one go. This script copies from an output folder the small part of each finished
 run that docs/paper-reproduction.md is made of, into a folder that is committed: each run's
 summary.json (its results, its scenario text, the commit and time that made it) and the few derived
-files the report reads (listed in RECORDED below). The report is then written from the record alone
+files the report reads (RUNS and COMPOSED below). The report is then written from the record alone
 (scripts/paper_report.py RESULTS ...), and a study can be run piece by piece, on any machine, over
 several sessions.
 
@@ -153,7 +153,7 @@ def record_sweep(src, dst):
     fields, rows = read_sweep_csv(src / "sweep.csv")
     if fields is None:
         return 0
-    old_fields, old_rows = read_sweep_csv(dst / "sweep.csv")
+    _, old_rows = read_sweep_csv(dst / "sweep.csv")
     merged, recorded = {}, 0
     for point, row in rows.items():
         folder = f"point_{point:04d}"
