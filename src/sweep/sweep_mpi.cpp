@@ -1,12 +1,13 @@
 // Sweeps over MPI ranks (docs/sweeps.md): rank 0 checks the points, makes their specimens and hands
 // the points out one at a time to the ranks that ask; each other rank runs its point (a child
 // process, as locally) and sends back the outcome with its next request. Dynamic: a rank that drew
-// a short point asks again sooner. sweep.csv is written by rank 0 from the outcomes it was sent, so it
-// is the same table as a local run's. The folders are written by the ranks that run them: DIR must be
+// a short point asks again sooner. sweep.csv is written by rank 0 from the outcomes it was sent, after
+// every point and at the end, so it is the same table as a local run's. The folders are written by the ranks that run them: DIR must be
 // on a file system that every rank sees, as a cluster's home or scratch is.
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <thread>
 
 #include <fmt/format.h>
@@ -75,18 +76,27 @@ int hand_out(const SweepDef& def, const SweepOptions& options, const std::vector
     make_specimens(todo, def, options);
     std::size_t next = 0;
     int working = ranks - 1;
+    std::map<int, std::size_t> under_way;  // rank -> the point it runs
     while (working > 0) {
         int from = 0;
         const std::string text = receive_text(MPI_ANY_SOURCE, kTagOutcome, from);
-        if (!text.empty()) {
+        const bool finished_one = !text.empty();
+        if (finished_one) {
             const auto j = nlohmann::json::parse(text);
             const auto index = j["index"].get<std::size_t>();
             outcomes[index - 1] = {j["status"], j["reason"], j["results"], j["seconds"]};
+            under_way.erase(from);
         }
         int task = 0;
         if (next < todo.size() && !interrupt_requested()) task = static_cast<int>(todo[next++]->point.index);
         if (task == 0) --working;
+        else under_way[from] = static_cast<std::size_t>(task);
         send_text(std::string(reinterpret_cast<const char*>(&task), sizeof task), from, kTagTask);
+        if (finished_one) {  // the table so far, as a local sweep writes it after every point
+            std::vector<std::size_t> running;
+            for (const auto& [rank, index] : under_way) running.push_back(index);
+            write_table_so_far(def, options, outcomes, running);
+        }
     }
     return finish_sweep(def, options, outcomes);
 }

@@ -257,11 +257,9 @@ void run_points_locally(const std::vector<const PreparedPoint*>& todo, const Swe
             PointOutcome o = outcome_of(*r.point, status, now_s() - r.start);
             report(def, options, *r.point, o);
             outcomes[r.point->point.index - 1] = std::move(o);
-            // The table so far, after every point: a sweep of hours shows where it is, and a lost
-            // machine (SIGKILL, no final write) leaves the finished points in it. Points under way: "running".
-            std::vector<PointOutcome> so_far = outcomes;
-            for (const auto& [pid, rr] : running) so_far[rr.point->point.index - 1].status = "running";
-            write_file_atomically(options.out / "sweep.csv", sweep_csv(def, so_far));
+            std::vector<std::size_t> under_way;
+            for (const auto& [pid, rr] : running) under_way.push_back(rr.point->point.index);
+            write_table_so_far(def, options, outcomes, under_way);
             continue;
         }
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -354,6 +352,12 @@ std::string sweep_csv(const SweepDef& def, const std::vector<PointOutcome>& outc
         out += fmt::format("{}\n", fmt::join(row, ","));
     }
     return out;
+}
+
+void write_table_so_far(const SweepDef& def, const SweepOptions& options, std::vector<PointOutcome> outcomes,
+                        const std::vector<std::size_t>& running) {
+    for (std::size_t index : running) outcomes[index - 1].status = "running";
+    write_file_atomically(options.out / "sweep.csv", sweep_csv(def, outcomes));
 }
 
 void write_sweep_outputs(const SweepDef& def, const SweepOptions& options, const std::vector<PointOutcome>& outcomes) {

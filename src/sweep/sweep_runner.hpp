@@ -71,6 +71,11 @@ const nlohmann::json* result_at(const nlohmann::json& results, const std::string
 
 /// sweep.csv: point, the parameters, seed, status, the results, reason.
 std::string sweep_csv(const SweepDef& def, const std::vector<PointOutcome>& outcomes);
+/// Writes DIR/sweep.csv (atomically) as it stands while the sweep runs, the points under way (their
+/// indices, from 1) marked "running": after every point, so a sweep of hours shows where it is and a
+/// lost machine (SIGKILL, no final write) leaves the finished points in it.
+void write_table_so_far(const SweepDef& def, const SweepOptions& options, std::vector<PointOutcome> outcomes,
+                        const std::vector<std::size_t>& running);
 /// Writes DIR/sweep.csv (atomically) and DIR/sweep.png when the sweep has a [plot].
 void write_sweep_outputs(const SweepDef& def, const SweepOptions& options, const std::vector<PointOutcome>& outcomes);
 

@@ -113,4 +113,31 @@ TEST(SweepCli, TheTableIsWrittenAfterEveryPoint) {
     EXPECT_NE(final_table.find("\n3,3,not_run,"), std::string::npos) << final_table;
 }
 
+TEST(SweepCli, AnMpiSweepWritesTheTableAfterEveryPoint) {
+    // One running rank, three points one after the other: the first sweep.csv appears when point 1 has
+    // finished, with point 2 under way and point 3 not started. Before, rank 0 wrote the table only at
+    // the sweep's end, so its first version was the whole table.
+    const creepdem::test::ScratchDir scratch("sweep");
+    const fs::path d = scratch.path();
+    fs::copy_file(kExamples / "ucs_tiny.toml", d / "ucs_tiny.toml");
+    std::ofstream(d / "sweep.toml") << "base = \"ucs_tiny.toml\"\nseeds = [1, 2, 3]\nresults = [\"ucs_Pa\"]\n";
+    const fs::path table = d / "out" / "sweep.csv";
+    std::string first_table;
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI containers run as root
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    ::setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
+    // The watch never asks for the signal: it keeps the table's first version while the sweep runs on.
+    const auto mpi = run_child({"--oversubscribe", "-np", "2", CREEPDEM_BINARY, "sweep", "sweep.toml", "--out", "out"}, d,
+                               SIGINT, 0.0, "mpirun", [&] {
+                                   if (first_table.empty() && fs::exists(table)) first_table = slurp(table);
+                                   return false;
+                               });
+    if (mpi.code == 98 || mpi.err.find("built without MPI") != std::string::npos) GTEST_SKIP() << "no MPI: " << mpi.err;
+    ASSERT_EQ(mpi.code, 0) << mpi.err;
+    EXPECT_NE(first_table.find("\n1,1,completed,"), std::string::npos) << first_table;
+    EXPECT_NE(first_table.find("\n2,2,running,"), std::string::npos) << first_table;
+    EXPECT_NE(first_table.find("\n3,3,not_run,"), std::string::npos) << first_table;
+    EXPECT_EQ(rows_with(slurp(table), ",completed,"), 3u) << slurp(table);
+}
+
 }  // namespace
