@@ -37,6 +37,7 @@ struct BenchOptions {
     std::uint64_t steps = 0;  // 0 = automatic
     double seconds = 3.0;
     std::uint64_t seed = 1;
+    std::string kernels = "batched";  // or "scalar" (World::set_batched_kernels)
     std::filesystem::path out;
 };
 
@@ -86,8 +87,10 @@ int run_bench(const BenchOptions& o) {
         if (t < 0) throw InputError(fmt::format("--threads: each thread count must be >= 0 (0 = auto), got {}", t));
     if (!(o.seconds > 0.0)) throw InputError("--seconds must be > 0");
     const char* policy = std::getenv("OMP_WAIT_POLICY");
-    std::printf("creepdem bench --workload %s: OMP_WAIT_POLICY=%s\n", bench_workload_name(workload),
-                policy ? policy : "(unset: OpenMP default)");
+    const bool batched = o.kernels == "batched" && cpu_has_avx2();
+    std::printf("creepdem bench --workload %s: OMP_WAIT_POLICY=%s, contact kernels %s\n", bench_workload_name(workload),
+                policy ? policy : "(unset: OpenMP default)",
+                batched ? "batched (4 contacts at a time, AVX2)" : cpu_has_avx2() ? "scalar" : "scalar (no AVX2 here)");
     int max_threads = *std::max_element(o.threads.begin(), o.threads.end());
     if (std::find(o.threads.begin(), o.threads.end(), 0) != o.threads.end()) max_threads = 0;  // auto: all cores
 
@@ -120,6 +123,7 @@ int run_bench(const BenchOptions& o) {
         }
         std::fflush(stdout);
         World& world = dense ? *dense : rock->world;
+        world.set_batched_kernels(batched);
         for (int t : o.threads) {
             BenchRow row = measure(world, world.particles().size(), t, o);
             row.build_seconds = build_seconds;
@@ -139,12 +143,12 @@ int run_bench(const BenchOptions& o) {
     }
     if (!o.out.empty()) {
         std::string csv = "workload,particles,contacts,threads,steps,seconds,particle_steps_per_s,contact_updates_per_s,"
-                          "ns_per_particle_step,searches,cracks,resident_bytes_per_grain,build_seconds\n";
+                          "ns_per_particle_step,searches,cracks,resident_bytes_per_grain,build_seconds,kernels\n";
         for (const BenchRow& r : rows) {
-            csv += fmt::format("{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.4g},{},{},{:.0f},{:.6g}\n", bench_workload_name(workload),
+            csv += fmt::format("{},{},{},{},{},{:.6g},{:.6g},{:.6g},{:.4g},{},{},{:.0f},{:.6g},{}\n", bench_workload_name(workload),
                                r.particles, r.contacts, threads_text(r.threads), r.steps, r.seconds, r.particle_steps_per_s(),
                                r.contact_updates_per_s(), r.ns_per_particle_step(), r.searches, r.cracks,
-                               r.resident_bytes_per_grain(), r.build_seconds);
+                               r.resident_bytes_per_grain(), r.build_seconds, batched ? "batched" : "scalar");
         }
         write_file_atomically(o.out, csv);
         std::printf("-> %s\n", o.out.string().c_str());
@@ -178,6 +182,11 @@ void register_bench(CLI::App& app, Action& action) {
     cmd->add_option("--seconds", options->seconds, "target duration of one measurement when --steps is 0 [s]")
         ->capture_default_str();
     cmd->add_option("--seed", options->seed, "random seed of the assemblies")->capture_default_str();
+    cmd->add_option("--kernels", options->kernels,
+                    "contact kernels: batched (four contacts at a time where a model has such a kernel and the processor "
+                    "AVX2, as runs do) or scalar (contact by contact); the results are the same bits")
+        ->check(CLI::IsMember({"batched", "scalar"}))
+        ->capture_default_str();
     cmd->add_option("--out", options->out,
                     "optional CSV file, one row per measurement (columns in bench/README.md; written atomically)");
     cmd->callback([options, &action] { action = [options] { return run_bench(*options); }; });

@@ -27,6 +27,7 @@
 #include "engine/crack.hpp"
 #include "engine/models/model_list.hpp"
 #include "engine/particles.hpp"
+#include "engine/simd4.hpp"
 #include "engine/thread_governor.hpp"
 #include "engine/wall.hpp"
 
@@ -148,6 +149,12 @@ public:
     /// their dissipation in their end_creep_step (contact_model.hpp).
     void set_trial_step(TrialStep mode) { trial_step_ = mode; }
     TrialStep trial_step() const { return trial_step_; }
+    /// Whether the force loops update four contacts at a time where a model has a batched kernel
+    /// (engine/ball_force_loop.hpp; docs/dev/batched-kernels.md): on by default where the processor has
+    /// AVX2. The results are the same bits either way; off is for tests and benchmarks of the scalar
+    /// kernels. Turning it on without AVX2 leaves it off.
+    void set_batched_kernels(bool on) { batched_kernels_ = on && cpu_has_avx2(); }
+    bool batched_kernels() const { return batched_kernels_; }
 
     // ---- state ------------------------------------------------------------------------------
     ParticleStore& particles() { return p_; }
@@ -270,6 +277,7 @@ private:
     bool needs_search_ = true;
     bool bond_failure_ = true;  // parallel bonds may break (set_bond_failure)
     TrialStep trial_step_ = TrialStep::None;  // the physical-time solver's solve in progress (set_trial_step)
+    bool batched_kernels_ = cpu_has_avx2();   // set_batched_kernels
     std::uint64_t searches_ = 0;
 
     // Force slots and their per-particle gather lists (CSR). Entry = slot << 1 | (1 if body 2).

@@ -22,7 +22,9 @@
 
 #include "core/archive.hpp"
 #include "core/error.hpp"
+#include "engine/ball_force_loop.hpp"
 #include "engine/deterministic_sum.hpp"
+#include "engine/models/parallel_bond_batch.hpp"  // the models' batched kernels (BatchKernel specialisations)
 #include "engine/parallel.hpp"
 #include "engine/world.hpp"
 

@@ -135,6 +135,8 @@ void BasicWorld<Models>::compute_forces() {
     const double* pr = p_.radius.data();
     ForceSlot* slots = slots_.data();
 
+    const GrainArrays grains{px, py, pvx, pvy, pw, pr};
+
     std::size_t table_index = 0;
     for_each_table(ball_tables_, [&](auto, auto& t) {
         using M = typename std::remove_reference_t<decltype(t)>::ModelType;
@@ -143,33 +145,27 @@ void BasicWorld<Models>::compute_forces() {
         auto* states = t.state.data();
         auto* colds = t.cold.data();  // touched only on a slip, a break or in a creep step (cold_state.hpp)
         const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(t.size());
-        [[maybe_unused]] int broke = 0;  // any bond broken in this table (crack hook, crack.hpp)
-        // Each thread its own copy of the pointers and settings (firstprivate): shared, they are read
-        // through the closure on every contact, since a model's byte-sized stores (flags) may alias them.
+        int broke = 0;  // any bond broken in this table (crack hook, crack.hpp)
+        bool batched = false;
+#if CREEPDEM_HAVE_AVX2_KERNELS
+        // Four contacts at a time where the model has a batched kernel (ball_force_loop.hpp), with the
+        // same bits; a creep step's return mapping stays with the scalar kernels.
+        if constexpr (HasBatchKernel<M>) {
+            if (batched_kernels_ && trial != TrialStep::ReturnMapping) {
+                broke = batched_ball_force_loop<M>(count, pairs, states, colds, out, grains, dt, may_break, trial, threads_);
+                batched = true;
+            }
+        }
+#endif
+        if (!batched) {
+            // Each thread its own copy of the pointers and settings (firstprivate): shared, they are read
+            // through the closure on every contact, since a model's byte-sized stores (flags) may alias them.
 #pragma omp parallel for num_threads(threads_) schedule(static) if (count > kMinParallelItems) reduction(| : broke) \
-    firstprivate(px, py, pvx, pvy, pw, pr, pairs, states, colds, out, dt, may_break, trial)
-        for (std::ptrdiff_t k = 0; k < count; ++k) {
-            prefetch_lines(states, k + kStatePrefetchDistance);
-            const std::uint32_t i = pairs[k].i, j = pairs[k].j;
-            const PairGeometry g = pair_geometry(px[i], py[i], pr[i], px[j], py[j], pr[j]);
-            const double nx = g.nx, ny = g.ny;  // t = (-ny, nx)
-            const double ai = g.arm1, aj = g.arm2;
-            const double dvx = pvx[j] - pvx[i], dvy = pvy[j] - pvy[i];
-            ContactKinematics kin;
-            kin.nx = nx;
-            kin.ny = ny;
-            kin.overlap = g.overlap;
-            kin.vn = dvx * nx + dvy * ny;
-            kin.vs = -dvx * ny + dvy * nx - (pw[j] * aj + pw[i] * ai);
-            kin.dun = -kin.vn * dt;
-            kin.dus = kin.vs * dt;
-            kin.dtheta = (pw[j] - pw[i]) * dt;
-            kin.bonds_may_break = may_break;
-            kin.trial = trial;
-            const ContactForce f = update_contact<M>(states[k], colds[k], kin, dt);
-            if constexpr (ReportsCracks<M>) broke |= M::crack_pending(states[k]) ? 1 : 0;
-            // Force on j = fn n + fs t; moments from the arms: M_i = -a_i fs, M_j = -a_j fs.
-            out[k] = {f.fn * nx - f.fs * ny, f.fn * ny + f.fs * nx, {-ai * f.fs - f.moment, -aj * f.fs + f.moment}};
+    firstprivate(grains, pairs, states, colds, out, dt, may_break, trial)
+            for (std::ptrdiff_t k = 0; k < count; ++k) {
+                prefetch_lines(states, k + kStatePrefetchDistance);
+                broke |= ball_contact_force<M>(k, pairs, states, colds, out, grains, dt, may_break, trial) ? 1 : 0;
+            }
         }
         if constexpr (ReportsCracks<M>) {
             if (broke) log_cracks(t);

@@ -1,4 +1,5 @@
 creepdem_add_tests(creepdem_tests_engine unit
+  test_batched_kernels.cpp
   test_broad_phase.cpp
   test_burgers.cpp
   test_burgers_exponential.cpp

@@ -414,10 +414,11 @@ struct BrokenLattice {
     std::size_t bonds = 0;
 };
 
-BrokenLattice shake(int threads) {
+BrokenLattice shake(int threads, bool batched_kernels = true) {
     WorldSettings ws;
     ws.threads = threads;
     World world(ws);
+    world.set_batched_kernels(batched_kernels);
     PB::Params p = table7();
     p.tensile_strength = 5e6;
     p.tensile_strength_sd = 1.5e6;
@@ -454,6 +455,21 @@ TEST(ParallelBondWorld, CracksAndStatesAreIdenticalForOneAndTwoThreads) {
     EXPECT_TRUE(bit_equal(a.particles.omega, b.particles.omega));
     // Cracks are logged in step order.
     EXPECT_TRUE(std::is_sorted(a.cracks.begin(), a.cracks.end(), [](const Crack& x, const Crack& y) { return x.step < y.step; }));
+}
+
+TEST(ParallelBondWorld, TheBatchedKernelsChangeNoBit) {
+    // The four-contact kernels (docs/dev/batched-kernels.md) against the scalar ones over a run in which
+    // bonds break in both modes; on 1 and 2 threads. Without AVX2 both runs are scalar (nothing to compare).
+    if (!cpu_has_avx2()) GTEST_SKIP() << "this processor has no AVX2: no batched kernels";
+    const BrokenLattice scalar = shake(1, false), batched = shake(1, true), batched2 = shake(2, true);
+    ASSERT_GT(scalar.cracks.size(), 50u);
+    for (const BrokenLattice* b : {&batched, &batched2}) {
+        EXPECT_TRUE(b->cracks == scalar.cracks);  // every field, bit for bit
+        EXPECT_TRUE(bit_equal(b->particles.x, scalar.particles.x));
+        EXPECT_TRUE(bit_equal(b->particles.y, scalar.particles.y));
+        EXPECT_TRUE(bit_equal(b->particles.vx, scalar.particles.vx));
+        EXPECT_TRUE(bit_equal(b->particles.omega, scalar.particles.omega));
+    }
 }
 
 }  // namespace
