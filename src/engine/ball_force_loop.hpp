@@ -52,8 +52,7 @@ template <class M>
 
 #if CREEPDEM_HAVE_AVX2_KERNELS
 /// The whole table four contacts at a time (its last count % 4 contact by contact), on `threads`
-/// threads; returns whether any contact left a crack to log. Only on a processor with AVX2, and never
-/// in a creep step's return mapping (the batched kernels are explicit-cycling kernels).
+/// threads; returns whether any contact left a crack to log. Only on a processor with AVX2.
 template <HasBatchKernel M>
 CREEPDEM_AVX2 int batched_ball_force_loop(std::ptrdiff_t count, const ContactPair* pairs, typename M::State* states,
                                           ColdStateOf<M>* colds, ForceSlot* out, const GrainArrays g, double dt,
@@ -88,6 +87,7 @@ CREEPDEM_AVX2 int batched_ball_force_loop(std::ptrdiff_t count, const ContactPai
         kin.dus = vs * vdt;
         kin.dtheta = (wj - wi) * vdt;
         kin.dt = dt;
+        kin.return_mapping = trial == TrialStep::ReturnMapping;
         ContactForce4 f;
         if (BatchKernel<M>::update(states + k, colds + k, kin, may_break, f)) {
             f64x4 rows[4];

@@ -26,11 +26,11 @@ template <class M>
 concept HasBatchKernel = BatchKernel<M>::available;
 
 #if CREEPDEM_HAVE_AVX2_KERNELS
-/// ContactKinematics of four ball-ball contacts, lane by lane (explicit cycling and load-change solves:
-/// the batched kernels never run in a creep step's return mapping, TrialStep::ReturnMapping).
+/// ContactKinematics of four ball-ball contacts, lane by lane.
 struct ContactKinematics4 {
     simd::f64x4 nx, ny, overlap, vn, dun, dus, dtheta;
     double dt;
+    bool return_mapping;  ///< ContactKinematics::trial == TrialStep::ReturnMapping (a creep step's solve)
 };
 
 struct ContactForce4 {

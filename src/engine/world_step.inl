@@ -149,9 +149,9 @@ void BasicWorld<Models>::compute_forces() {
         bool batched = false;
 #if CREEPDEM_HAVE_AVX2_KERNELS
         // Four contacts at a time where the model has a batched kernel (ball_force_loop.hpp), with the
-        // same bits; a creep step's return mapping stays with the scalar kernels.
+        // same bits.
         if constexpr (HasBatchKernel<M>) {
-            if (batched_kernels_ && trial != TrialStep::ReturnMapping) {
+            if (batched_kernels_) {
                 broke = batched_ball_force_loop<M>(count, pairs, states, colds, out, grains, dt, may_break, trial, threads_);
                 batched = true;
             }

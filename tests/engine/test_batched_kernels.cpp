@@ -2,7 +2,7 @@
 // docs/dev/batched-kernels.md): on the same grains and contact states both must leave every force slot
 // and every state field with the same bits, over contacts that are bonded or not, open or touching,
 // slipping, breaking in tension or in shear, under each shear-strength law, with bond failure on or
-// off. The independent computation is the scalar kernel, itself tested against closed forms
+// off, in explicit cycling and in a creep step's return mapping. The independent computation is the scalar kernel, itself tested against closed forms
 // (test_parallel_bond.cpp).
 #include <cstring>
 #include <random>
@@ -78,10 +78,10 @@ void expect_same(const Contacts& a, const Contacts& b, const char* when) {
     for (std::size_t k = 0; k < a.states.size(); ++k) {
         const PB::State &s = a.states[k], &t = b.states[k];
         const double fields_a[] = {s.linear.fn, s.linear.fs, s.linear.dashpot_energy, s.bond_fn, s.bond_fs, s.bond_moment,
-                                   a.colds[k].linear.slip_energy, a.colds[k].failure.fracture_energy,
+                                   a.colds[k].linear.slip_energy, a.colds[k].linear.dus_step, a.colds[k].failure.fracture_energy,
                                    a.slots[k].fx, a.slots[k].fy, a.slots[k].moment[0], a.slots[k].moment[1]};
         const double fields_b[] = {t.linear.fn, t.linear.fs, t.linear.dashpot_energy, t.bond_fn, t.bond_fs, t.bond_moment,
-                                   b.colds[k].linear.slip_energy, b.colds[k].failure.fracture_energy,
+                                   b.colds[k].linear.slip_energy, b.colds[k].linear.dus_step, b.colds[k].failure.fracture_energy,
                                    b.slots[k].fx, b.slots[k].fy, b.slots[k].moment[0], b.slots[k].moment[1]};
         for (std::size_t f = 0; f < std::size(fields_a); ++f)
             ASSERT_TRUE(same_bits(fields_a[f], fields_b[f])) << when << ": contact " << k << ", field " << f << ": "
@@ -108,6 +108,7 @@ CREEPDEM_AVX2 std::size_t fours_the_batched_kernel_takes(const Contacts& c, bool
             kin.overlap[l] = geo.overlap;
         }
         kin.dt = 1e-7;
+        kin.return_mapping = false;
         ContactForce4 f;
         taken += BatchKernel<PB>::update(copy, cold, kin, may_break, f) ? 1 : 0;
     }
@@ -122,9 +123,20 @@ TEST(BatchedKernels, TheParallelBondLoopLeavesTheScalarLoopsBits) {
     if (!cpu_has_avx2()) GTEST_SKIP() << "this processor has no AVX2";
     constexpr std::size_t kContacts = 4003;  // not a multiple of 4: the remainder runs contact by contact
     std::size_t batched_blocks = 0, scalar_blocks = 0, breaks = 0;
-    for (unsigned seed = 1; seed <= 6; ++seed) {
+    // Seeds 1-6 cycle explicitly; 7-9 are a creep step's return mapping (TrialStep::ReturnMapping): the
+    // linear part from the force committed when the step began (begin_creep_step), along its shear path.
+    for (unsigned seed = 1; seed <= 9; ++seed) {
         const bool may_break = seed % 3 != 0;
-        Contacts scalar = random_contacts(kContacts, seed), batched = scalar;
+        const TrialStep trial = seed > 6 ? TrialStep::ReturnMapping : TrialStep::None;
+        Contacts scalar = random_contacts(kContacts, seed);
+        if (trial == TrialStep::ReturnMapping) {
+            std::mt19937_64 rng(seed);
+            for (std::size_t k = 0; k < kContacts; ++k) {
+                scalar.states[k].linear.fn = rng() % 2 ? 1.0 : 0.0;  // touching at the step's start, or not
+                PB::begin_creep_step(scalar.states[k], scalar.colds[k], 1.0);
+            }
+        }
+        Contacts batched = scalar;
         // Which fours the batched kernel takes itself (the rest go to the scalar kernel): both must occur.
         const std::size_t taken = fours_the_batched_kernel_takes(scalar, may_break);
         batched_blocks += taken;
@@ -133,11 +145,13 @@ TEST(BatchedKernels, TheParallelBondLoopLeavesTheScalarLoopsBits) {
             for (std::size_t k = 0; k < kContacts; ++k)
                 ball_contact_force<PB>(static_cast<std::ptrdiff_t>(k), scalar.pairs.data(), scalar.states.data(),
                                        scalar.colds.data(), scalar.slots.data(), scalar.grains(), 1e-7, may_break,
-                                       TrialStep::None);
+                                       trial);
             batched_ball_force_loop<PB>(static_cast<std::ptrdiff_t>(kContacts), batched.pairs.data(), batched.states.data(),
                                         batched.colds.data(), batched.slots.data(), batched.grains(), 1e-7, may_break,
-                                        TrialStep::None, step % 2 + 1);
-            expect_same(scalar, batched, may_break ? "bond failure on" : "bond failure off");
+                                        trial, step % 2 + 1);
+            expect_same(scalar, batched, trial == TrialStep::ReturnMapping ? "return mapping"
+                                         : may_break                       ? "bond failure on"
+                                                                           : "bond failure off");
             for (auto& s : scalar.states) breaks += s.pending_crack != 0;
             for (auto* c : {&scalar, &batched}) {
                 for (auto& s : c->states) s.pending_crack = 0;  // as the World's crack log takes them

@@ -25,7 +25,7 @@ struct BatchKernel<ParallelBondModel> {
                                             ContactForce4& f) {
         using namespace simd;
         constexpr std::size_t stride = sizeof(State);
-        const LinearLanes lin = linear_lanes(&s->linear, stride, k);
+        const LinearLanes lin = linear_lanes(&s->linear, stride, &c->linear, sizeof(Cold), k);
         const m64x4 bonded = nonzero_strided(&s->bonded, stride);
         // The bond's increments (parallel_bond.hpp: compression > 0), applied to bonded lanes only.
         const f64x4 fn0 = strided(&s->bond_fn, stride), fs0 = strided(&s->bond_fs, stride), m0 = strided(&s->bond_moment, stride);
@@ -54,7 +54,7 @@ struct BatchKernel<ParallelBondModel> {
             scalar |= bonded & ((sigma >= strided(&s->tensile_strength, stride)) | (tau >= tau_c));
         }
         if (any(scalar)) return false;  // a break or a crack to log: the scalar kernel's work
-        store_linear_lanes(&s->linear, stride, &c->linear, sizeof(Cold), lin);
+        store_linear_lanes(&s->linear, stride, &c->linear, sizeof(Cold), k, lin);
         set_strided(&s->bond_fn, stride, bond_fn);
         set_strided(&s->bond_fs, stride, bond_fs);
         set_strided(&s->bond_moment, stride, bond_moment);
