@@ -24,7 +24,8 @@
 #include "core/error.hpp"
 #include "engine/ball_force_loop.hpp"
 #include "engine/deterministic_sum.hpp"
-#include "engine/models/parallel_bond_batch.hpp"  // the models' batched kernels (BatchKernel specialisations)
+#include "engine/models/linear_batch.hpp"  // the models' batched kernels (BatchKernel specialisations)
+#include "engine/models/parallel_bond_batch.hpp"
 #include "engine/parallel.hpp"
 #include "engine/world.hpp"
 

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/ball_force_loop.hpp"
+#include "engine/models/linear_batch.hpp"
 #include "engine/models/parallel_bond_batch.hpp"
 #include "table7_bond.hpp"
 
@@ -165,6 +166,58 @@ TEST(BatchedKernels, TheParallelBondLoopLeavesTheScalarLoopsBits) {
     EXPECT_GT(batched_blocks, 500u) << "the batched kernel took too few fours to test it";
     EXPECT_GT(scalar_blocks, 500u) << "too few fours needed the scalar kernel";
     EXPECT_GT(breaks, 100u);
+#endif
+}
+
+TEST(BatchedKernels, TheLinearLoopLeavesTheScalarLoopsBits) {
+#if !CREEPDEM_HAVE_AVX2_KERNELS
+    GTEST_SKIP() << "no batched kernels on this architecture";
+#else
+    if (!cpu_has_avx2()) GTEST_SKIP() << "this processor has no AVX2";
+    // The linear parts of the contacts above as a linear model's table (unbonded contacts: a genesis,
+    // the dense bench), explicitly and in a creep step's return mapping.
+    constexpr std::size_t kContacts = 4001;
+    std::size_t slipped = 0;
+    for (const TrialStep trial : {TrialStep::None, TrialStep::ReturnMapping}) {
+        const Contacts c = random_contacts(kContacts, trial == TrialStep::None ? 11 : 12);
+        std::vector<LinearModel::State> scalar_states, batched_states;
+        std::vector<LinearModel::Cold> scalar_colds(kContacts), batched_colds;
+        for (std::size_t k = 0; k < kContacts; ++k) {
+            scalar_states.push_back(c.states[k].linear);
+            if (trial == TrialStep::ReturnMapping) {
+                scalar_states[k].fn = k % 2 ? 1.0 : 0.0;  // touching at the step's start, or not
+                LinearModel::begin_creep_step(scalar_states[k], scalar_colds[k], 1.0);
+            }
+        }
+        batched_states = scalar_states;
+        batched_colds = scalar_colds;
+        std::vector<ForceSlot> scalar_slots(kContacts), batched_slots(kContacts);
+        Contacts grains = c;
+        for (int step = 0; step < 40; ++step) {
+            for (std::size_t k = 0; k < kContacts; ++k)
+                ball_contact_force<LinearModel>(static_cast<std::ptrdiff_t>(k), grains.pairs.data(), scalar_states.data(),
+                                                scalar_colds.data(), scalar_slots.data(), grains.grains(), 1e-7, true, trial);
+            batched_ball_force_loop<LinearModel>(static_cast<std::ptrdiff_t>(kContacts), grains.pairs.data(),
+                                                 batched_states.data(), batched_colds.data(), batched_slots.data(),
+                                                 grains.grains(), 1e-7, true, trial, step % 2 + 1);
+            for (std::size_t k = 0; k < kContacts; ++k) {
+                const LinearModel::State &a = scalar_states[k], &b = batched_states[k];
+                const double fa[] = {a.fn, a.fs, a.dashpot_energy, scalar_colds[k].slip_energy, scalar_colds[k].dus_step,
+                                     scalar_slots[k].fx, scalar_slots[k].fy, scalar_slots[k].moment[0], scalar_slots[k].moment[1]};
+                const double fb[] = {b.fn, b.fs, b.dashpot_energy, batched_colds[k].slip_energy, batched_colds[k].dus_step,
+                                     batched_slots[k].fx, batched_slots[k].fy, batched_slots[k].moment[0], batched_slots[k].moment[1]};
+                for (std::size_t f = 0; f < std::size(fa); ++f)
+                    ASSERT_TRUE(same_bits(fa[f], fb[f])) << "contact " << k << ", field " << f << ", step " << step;
+            }
+            for (std::size_t i = 0; i < grains.x.size(); ++i) {
+                grains.x[i] += grains.vx[i] * 1e-7;
+                grains.y[i] += grains.vy[i] * 1e-7;
+            }
+        }
+        if (trial == TrialStep::None)
+            for (const auto& cold : scalar_colds) slipped += cold.slip_energy > 0.0;
+    }
+    EXPECT_GT(slipped, 100u) << "too few contacts slipped to test the slip";
 #endif
 }
 

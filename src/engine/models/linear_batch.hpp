@@ -1,6 +1,6 @@
 #pragma once
 // LinearModel::update (linear.hpp) for four contacts at once, its Coulomb slip and a creep step's return
-// mapping included:
+// mapping included (the linear model's BatchKernel, and the linear part of the parallel bond's):
 // the same operations in the same order, lane by lane (engine/simd4.hpp), so the same bits. Used by the
 // models built on the linear part (parallel_bond_batch.hpp).
 
@@ -82,6 +82,19 @@ CREEPDEM_AVX2_INLINE void store_linear_lanes(LinearModel::State* first, std::siz
         cold->slip_energy += r.slip_work[l];
     }
 }
+
+/// The linear model's own table (the unbonded contacts: a specimen's genesis, the dense bench).
+template <>
+struct BatchKernel<LinearModel> {
+    static constexpr bool available = true;
+    CREEPDEM_AVX2_INLINE static bool update(LinearModel::State* s, LinearModel::Cold* c, const ContactKinematics4& k, bool,
+                                            ContactForce4& f) {
+        const LinearLanes lin = linear_lanes(s, sizeof(LinearModel::State), c, sizeof(LinearModel::Cold), k);
+        store_linear_lanes(s, sizeof(LinearModel::State), c, sizeof(LinearModel::Cold), k, lin);
+        f = {lin.fn, lin.fs, simd::broadcast(0.0)};  // the scalar kernel returns {fn, fs, 0.0}, or {} when open
+        return true;
+    }
+};
 #endif
 
 }  // namespace creepdem
