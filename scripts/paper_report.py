@@ -394,8 +394,7 @@ if paper_creep:
                if f else "no failure")
             + "; creep strain " + ", ".join(f"{100 * s['creep_strain']:.4f} %" for s in paper_creep["stages"][:4])
             + " at 2–8 MPa; cracks per stage " + ", ".join(str(s["cracks_formed"]) for s in paper_creep["stages"]))
-    by_creep_in_5 = bool(f) and stage == 5 and (
-        not on_load_step(f.get("time_in_stage_s", 0.0)))
+    by_creep_in_5 = bool(f) and stage == 5 and not on_load_step(f.get("time_in_stage_s", 0.0))
     claim("— at the paper's size, calibrated split", text, "yes" if by_creep_in_5 else "no", EXAMPLE)
 else:
     missing_claim("— at the paper's size, calibrated split", "creep_physical_time", EXAMPLE)

@@ -2,8 +2,8 @@
 // the points out one at a time to the ranks that ask; each other rank runs its point (a child
 // process, as locally) and sends back the outcome with its next request. Dynamic: a rank that drew
 // a short point asks again sooner. sweep.csv is written by rank 0 from the outcomes it was sent, after
-// every point and at the end, so it is the same table as a local run's. The folders are written by the ranks that run them: DIR must be
-// on a file system that every rank sees, as a cluster's home or scratch is.
+// every point and at the end, so it is the same table as a local run's. The folders are written by the
+// ranks that run them: DIR must be on a file system that every rank sees, as a cluster's home or scratch is.
 #include <chrono>
 #include <cstdio>
 #include <cstring>

@@ -23,6 +23,19 @@ using creepdem::test::slurp;
 
 const fs::path kExamples = fs::path(CREEPDEM_SOURCE_DIR) / "examples" / "sweeps";
 
+// mpirun as CI runs it: as root (containers), with more ranks than cores.
+void allow_mpirun_here() {
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+    ::setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
+}
+
+// DIR/sweep.toml: the tiny UCS example on seeds 1-3, one result.
+void write_three_seed_sweep(const fs::path& d) {
+    fs::copy_file(kExamples / "ucs_tiny.toml", d / "ucs_tiny.toml");
+    std::ofstream(d / "sweep.toml") << "base = \"ucs_tiny.toml\"\nseeds = [1, 2, 3]\nresults = [\"ucs_Pa\"]\n";
+}
+
 std::size_t rows_with(const std::string& csv, const std::string& word) {
     std::size_t n = 0;
     for (std::size_t at = 0; (at = csv.find(word, at)) != std::string::npos; at += word.size()) ++n;
@@ -54,9 +67,7 @@ TEST(SweepCli, OneJobAndThreeMpiRanksGiveTheSameTable) {
     EXPECT_EQ(overrides[0], "contacts.bond.tensile_strength=30000000.0");
     EXPECT_EQ(overrides[1], "simulation.seed=1");
 
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI containers run as root
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    ::setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
+    allow_mpirun_here();
     const auto mpi = run_child({"--oversubscribe", "-np", "3", CREEPDEM_BINARY, "sweep", sweep, "--out", "mpi"}, d, 0, 0.0, "mpirun");
     if (mpi.code == 98 || mpi.err.find("built without MPI") != std::string::npos) GTEST_SKIP() << "no MPI: " << mpi.err;
     ASSERT_EQ(mpi.code, 0) << mpi.err;
@@ -102,8 +113,7 @@ TEST(SweepCli, TheTableIsWrittenAfterEveryPoint) {
     // sweep's end, so no signal came and all three points ran.
     const creepdem::test::ScratchDir scratch("sweep");
     const fs::path d = scratch.path();
-    fs::copy_file(kExamples / "ucs_tiny.toml", d / "ucs_tiny.toml");
-    std::ofstream(d / "sweep.toml") << "base = \"ucs_tiny.toml\"\nseeds = [1, 2, 3]\nresults = [\"ucs_Pa\"]\n";
+    write_three_seed_sweep(d);
     const fs::path table = d / "out" / "sweep.csv";
     const auto stopped = run_child({"sweep", "sweep.toml", "--out", "out", "--jobs", "1"}, d, SIGINT, 0.0, CREEPDEM_BINARY,
                                    [&] { return fs::exists(table); });
@@ -119,13 +129,10 @@ TEST(SweepCli, AnMpiSweepWritesTheTableAfterEveryPoint) {
     // the sweep's end, so its first version was the whole table.
     const creepdem::test::ScratchDir scratch("sweep");
     const fs::path d = scratch.path();
-    fs::copy_file(kExamples / "ucs_tiny.toml", d / "ucs_tiny.toml");
-    std::ofstream(d / "sweep.toml") << "base = \"ucs_tiny.toml\"\nseeds = [1, 2, 3]\nresults = [\"ucs_Pa\"]\n";
+    write_three_seed_sweep(d);
     const fs::path table = d / "out" / "sweep.csv";
     std::string first_table;
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);  // CI containers run as root
-    ::setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
-    ::setenv("OMPI_MCA_rmaps_base_oversubscribe", "1", 1);
+    allow_mpirun_here();
     // The watch never asks for the signal: it keeps the table's first version while the sweep runs on.
     const auto mpi = run_child({"--oversubscribe", "-np", "2", CREEPDEM_BINARY, "sweep", "sweep.toml", "--out", "out"}, d,
                                SIGINT, 0.0, "mpirun", [&] {
